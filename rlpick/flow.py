@@ -9,10 +9,10 @@ by ``prune``.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import Literal
 
 from rlpick.catalog.questions import UNSURE, Question
+from rlpick.records import frozen
 
 __all__ = ["UNSURE", "Reply", "asked", "next_question", "parse_reply", "prune", "unmet"]
 
@@ -48,7 +48,7 @@ def unmet(question: Question, answers: Mapping[str, str]) -> dict[str, tuple[str
     }
 
 
-@dataclass(frozen=True)
+@frozen
 class Reply:
     """What a line typed at a question means."""
 

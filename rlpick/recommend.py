@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import shlex
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from typing import Any
 
 from rlpick.catalog.catalog import Catalog
@@ -20,6 +20,7 @@ from rlpick.catalog.questions import UNSURE, Question, When
 from rlpick.catalog.rules import Companion, Match, Preference
 from rlpick.errors import RlpickError, UsageError
 from rlpick.flow import unmet
+from rlpick.records import frozen
 
 #: The caution when no question was answered (the result is the general default).
 NOTHING_ANSWERED = (
@@ -28,7 +29,7 @@ NOTHING_ANSWERED = (
 )
 
 
-@dataclass(frozen=True)
+@frozen
 class Reason:
     """One rule's contribution to an entry's score, and the answers that triggered it."""
 
@@ -41,7 +42,7 @@ class Reason:
         return f"{self.text} ({', '.join(self.answers)})" if self.answers else self.text
 
 
-@dataclass(frozen=True)
+@frozen
 class NextStep:
     """How to try an entry: the exact ``rlpick run`` command, or where it is implemented."""
 
@@ -64,7 +65,7 @@ class NextStep:
         }
 
 
-@dataclass(frozen=True)
+@frozen
 class Ranked:
     """An entry with its score, reasons, cautions and (when excluded) the constraints it breaks."""
 
@@ -103,7 +104,7 @@ class Ranked:
         return data
 
 
-@dataclass(frozen=True)
+@frozen
 class Inferred:
     """An answer read off an environment, and why."""
 
@@ -111,7 +112,7 @@ class Inferred:
     reason: str
 
 
-@dataclass(frozen=True)
+@frozen
 class WhyNot:
     """Why an entry is not (higher) among the recommendations."""
 
@@ -133,7 +134,7 @@ class WhyNot:
         }
 
 
-@dataclass(frozen=True)
+@frozen
 class Recommendation:
     """The whole answer: ranked fits, exclusions, and cautions about the answers."""
 
@@ -203,16 +204,13 @@ def _rating_suffix(preference: Preference, algorithm: Algorithm) -> str:
     return f" [{preference.rating.replace('_', ' ')} {algorithm.ratings[preference.rating]}/5]"
 
 
-@dataclass
 class Recommender:
     """The engine for one catalog; reuse it for many calls (match results are cached)."""
 
-    catalog: Catalog
-    _members: dict[int, frozenset[str]] = field(default_factory=dict, repr=False)
-    _index: _Index = field(init=False, repr=False)
-
-    def __post_init__(self) -> None:
-        self._index = _Index.build(self.catalog.algorithms)
+    def __init__(self, catalog: Catalog) -> None:
+        self.catalog = catalog
+        self._members: dict[int, frozenset[str]] = {}
+        self._index = _Index.build(catalog.algorithms)
         if not self.catalog.questions:
             raise RlpickError(
                 f"the catalog at {self.catalog.root} has no questions.yaml",
@@ -537,7 +535,7 @@ _INDEXED = (
 )
 
 
-@dataclass(frozen=True)
+@frozen
 class _Index:
     """Entry ids by property value, so that a Match is a few set operations.
 
@@ -590,16 +588,18 @@ class _Index:
         return result
 
 
-@dataclass
 class _Scored:
     """An entry while it is being scored (mutable; frozen into a Ranked afterwards)."""
 
-    algorithm: Algorithm
-    violations: list[str] = field(default_factory=list)
-    score: float = 0.0
-    reasons: list[Reason] = field(default_factory=list)
-    penalties: list[Reason] = field(default_factory=list)
-    cautions: list[str] = field(default_factory=list)
+    __slots__ = ("algorithm", "cautions", "penalties", "reasons", "score", "violations")
+
+    def __init__(self, algorithm: Algorithm) -> None:
+        self.algorithm = algorithm
+        self.violations: list[str] = []
+        self.score = 0.0
+        self.reasons: list[Reason] = []
+        self.penalties: list[Reason] = []
+        self.cautions: list[str] = []
 
 
 def _holds(when: When, live: Mapping[str, str]) -> bool:

@@ -5,12 +5,13 @@ from __future__ import annotations
 import pickle
 import re
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from rlpick.catalog.models import Algorithm, Family
 from rlpick.errors import NotFoundError, UsageError
+from rlpick.records import frozen
 
 if TYPE_CHECKING:
     from rlpick.catalog.questions import Question
@@ -25,7 +26,7 @@ def normalise(name: str) -> str:
 _WORD = re.compile(r"[a-z0-9+]+")
 
 
-@dataclass(frozen=True)
+@frozen
 class SearchHit:
     algorithm: Algorithm
     score: float
@@ -73,7 +74,7 @@ class Flow:
         return rules
 
 
-@dataclass(frozen=True)
+@frozen
 class Catalog:
     root: Path
     families: tuple[Family, ...]

@@ -9,9 +9,10 @@ Closed sets come from ``rlpick.vocabulary``.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 
+from rlpick.records import frozen
 from rlpick.vocabulary import (
     ActionSpace,
     Domain,
@@ -56,7 +57,7 @@ def _require_unique(name: str, values: tuple[str, ...]) -> None:
         seen.add(value)
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Reference:
     """A paper, book or document an entry's facts come from."""
 
@@ -92,7 +93,7 @@ class Reference:
         return f"{authors} ({self.year}). {self.title}." + (f" {where}." if where else "")
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Properties:
     """Facts about an algorithm in the shared vocabulary; the recommender's rules read these."""
 
@@ -113,7 +114,7 @@ class Properties:
         return flag in self.flags
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Hyperparameter:
     """A knob worth knowing, with a typical value and what it does."""
 
@@ -123,7 +124,7 @@ class Hyperparameter:
     description: Text
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Implementation:
     """Where the algorithm is implemented: a library and the class, import path or file."""
 
@@ -137,7 +138,7 @@ class Implementation:
         _check_url(self.url)
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Related:
     """A named relation to another entry (``improves_on`` builds the lineage)."""
 
@@ -150,7 +151,7 @@ class Related:
         check_id(self.id, "related id")
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class RunPreset:
     """Settings for one target (an env id), with where they came from."""
 
@@ -160,7 +161,7 @@ class RunPreset:
     values: dict[str, JSON] = field(default_factory=dict)
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class RunSpec:
     """How rlpick runs the algorithm: a runner registry key plus its defaults and presets."""
 
@@ -174,7 +175,7 @@ class RunSpec:
     note: Text | None = None
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Algorithm:
     """One catalog entry: ``catalog/algorithms/<id>.yaml``."""
 
@@ -225,7 +226,7 @@ class Algorithm:
         return tuple(r.id for r in self.related if r.relation == relation)
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Family:
     """A branch of the taxonomy: ``catalog/families.yaml``."""
 
@@ -235,7 +236,7 @@ class Family:
     description: Text
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class FamiliesFile:
     __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
     families: Annotated[tuple[Family, ...], at.MinLen(1)]

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
 from pathlib import Path
+
+from rlpick.records import frozen
 
 
 def display_path(path: Path) -> str:
@@ -16,7 +17,7 @@ def display_path(path: Path) -> str:
     return str(path) if relative.startswith("..") else relative
 
 
-@dataclass(frozen=True)
+@frozen
 class Problem:
     file: Path
     location: str

@@ -9,10 +9,11 @@ file, the flow adds it.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 
 from rlpick.catalog.models import check_id
+from rlpick.records import frozen
 
 if TYPE_CHECKING:  # see rlpick.catalog.constraints
     import annotated_types as at
@@ -36,7 +37,7 @@ def holds(when: Mapping[str, tuple[str, ...]], answers: Mapping[str, str]) -> bo
     return all(answers.get(qid, UNSURE) in values for qid, values in when.items())
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Choice:
     """One answer to a question, in the shared vocabulary (``continuous``, ``offline``)."""
 
@@ -51,7 +52,7 @@ class Choice:
             raise ValueError(f"{UNSURE!r} is added to every question; do not list it")
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Question:
     """A question: asked when ``when`` holds for the answers so far."""
 
@@ -101,7 +102,7 @@ class Question:
         }
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class QuestionsFile:
     __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
     questions: Annotated[tuple[Question, ...], at.MinLen(1)]

@@ -19,11 +19,12 @@ The evaluation methods here are pure and read only the entry.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields
+from dataclasses import field, fields
 from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 
 from rlpick.catalog.models import Algorithm, check_id
 from rlpick.catalog.questions import When, holds
+from rlpick.records import frozen
 
 if TYPE_CHECKING:  # see rlpick.catalog.constraints
     import annotated_types as at
@@ -47,7 +48,7 @@ def _disjoint(wanted: tuple[str, ...], present: tuple[str, ...]) -> bool:
     return all(value not in present for value in wanted)
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Match:
     """Conditions on an entry. Every field given must hold; a list means "any of these".
 
@@ -121,7 +122,7 @@ def _check_rule_id(value: str) -> None:
     check_id(value, "rule id")
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Constraint:
     """A hard rule: when ``when`` holds, entries failing ``require`` / matching ``exclude`` are out."""
 
@@ -147,7 +148,7 @@ class Constraint:
         return self.exclude.matches(algorithm)
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Preference:
     """A soft rule: when ``when`` holds, matching entries gain ``weight`` (or a rating's share)."""
 
@@ -182,7 +183,7 @@ class Preference:
         return self.weight if self.match.matches(algorithm) else 0.0
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Caution:
     """A warning: about matching entries, or (no ``match``) about the answers themselves."""
 
@@ -198,7 +199,7 @@ class Caution:
             raise ValueError("a caution about the answers needs a when")
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Companion:
     """Entries that run on top of another: the best-ranked fitting partner is suggested.
 
@@ -217,7 +218,7 @@ class Companion:
         _check_rule_id(self.id)
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Engine:
     """When ``when`` holds, run entries that have this runner with ``--engine runner``."""
 
@@ -231,7 +232,7 @@ class Engine:
         _check_rule_id(self.id)
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Example:
     """A target (and extra ``rlpick run`` arguments) for the suggested command.
 
@@ -247,7 +248,7 @@ class Example:
     args: tuple[Text, ...] = ()
 
 
-@dataclass(frozen=True, kw_only=True)
+@frozen(kw_only=True)
 class Rules:
     """``catalog/rules.yaml``."""
 

@@ -6,16 +6,16 @@ Commands call these and hand the results to ``rlpick.render.catalog``; nothing h
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 from rlpick.catalog.catalog import Catalog
 from rlpick.catalog.models import Algorithm, RunSpec
 from rlpick.errors import UsageError
+from rlpick.records import frozen
 from rlpick.vocabulary import ACTION_SPACES, FLAGS, MODEL_ACCESS, REGIMES, STATE_SPACES
 
 
-@dataclass(frozen=True)
+@frozen
 class Filters:
     """``catalog list`` filters; every given condition must hold."""
 
@@ -135,7 +135,7 @@ def run_command(algorithm: Algorithm, spec: RunSpec | None = None) -> str | None
     return command
 
 
-@dataclass(frozen=True)
+@frozen
 class Comparison:
     """Rows of a side-by-side table: a label and one cell per algorithm."""
 
