@@ -6,7 +6,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from conftest import DELETE, real_entry
+from conftest import DELETE, REAL_CATALOG, real_entry
 from typer.testing import CliRunner
 
 from rlpick.catalog import check_catalog, load_catalog
@@ -174,3 +174,19 @@ def test_a_missing_catalog_folder_is_a_clear_error(tmp_path: Path) -> None:
     assert result.exit_code == 1
     assert "does not exist" in result.output
     assert "Traceback" not in result.output
+
+
+def test_a_number_that_yaml_reads_as_text_is_reported_with_its_fix(
+    make_catalog: Callable[..., Path], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # PyYAML (YAML 1.1) reads 1e5 and 1.0e5 as strings: the runner would get "1e5".
+    text = (REAL_CATALOG / "algorithms" / "ppo.yaml").read_text()
+    assert "      n_timesteps: 100000\n" in text
+    root = make_catalog(
+        ppo=text.replace("      n_timesteps: 100000\n", "      n_timesteps: 1e5\n", 1)
+    )
+    problems = _problems(root, monkeypatch)
+    assert (
+        "catalog/algorithms/ppo.yaml: run[0].defaults.n_timesteps: '1e5' is a string to YAML, "
+        "not a number; write 1.0e+5 (YAML 1.1 floats need a dot and a signed exponent)"
+    ) in problems, problems

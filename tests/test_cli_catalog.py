@@ -105,6 +105,7 @@ def test_show_resolves_id_name_and_alias(name: str) -> None:
         assert heading in out
     assert "stable_baselines3.PPO" in out
     assert "1707.06347" in out
+    assert "sb3 runner: Presets are RL Baselines3 Zoo" in " ".join(out.split())  # the run note
     assert out.rstrip().splitlines()[-1].startswith("Run it: rlpick run ppo CartPole-v1")
 
 

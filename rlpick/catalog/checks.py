@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import re
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -59,6 +60,7 @@ def cross_check(
                     f"unknown family {algorithm.family!r} (known: {known}; see {families_file.name})",
                 )
             )
+        problems += _numbers_read_as_text(path, algorithm)
         for i, spec in enumerate(algorithm.run):
             if spec.runner not in RUNNERS:
                 problems.append(
@@ -86,6 +88,55 @@ def cross_check(
                     )
                 )
     return problems
+
+
+#: A number in exponent form that YAML 1.1 (PyYAML) reads as a string: no dot (``1e5``) or an
+#: unsigned exponent (``1.0e5``, ``3.0e4``).
+_EXPONENT_TEXT = re.compile(r"^[-+]?(\d[\d_]*\.?[\d_]*|\.\d[\d_]*)[eE][-+]?\d+$")
+
+
+def _strings(value: Any, where: str) -> Iterator[tuple[str, str]]:
+    if isinstance(value, str):
+        yield where, value
+    elif isinstance(value, Mapping):
+        for key, item in value.items():
+            yield from _strings(item, f"{where}.{key}")
+    elif isinstance(value, list | tuple):
+        for i, item in enumerate(value):
+            yield from _strings(item, f"{where}[{i}]")
+
+
+def _numbers_read_as_text(path: Path, algorithm: Algorithm) -> list[Problem]:
+    """Settings such as ``learning_rate: 3e-4`` that YAML silently turned into strings."""
+    found = [
+        _strings(h.typical, f"key_hyperparameters[{i}].typical")
+        for i, h in enumerate(algorithm.key_hyperparameters)
+    ]
+    for i, spec in enumerate(algorithm.run):
+        found.append(_strings(spec.defaults, f"run[{i}].defaults"))
+        for target, preset in spec.presets.items():
+            found.append(_strings(preset.values, f"run[{i}].presets.{target}.values"))
+    return [
+        Problem(
+            path,
+            where,
+            f"{text!r} is a string to YAML, not a number; write {_as_yaml_float(text)} "
+            "(YAML 1.1 floats need a dot and a signed exponent)",
+        )
+        for strings in found
+        for where, text in strings
+        if _EXPONENT_TEXT.match(text)
+    ]
+
+
+def _as_yaml_float(text: str) -> str:
+    """``1e5`` -> ``1.0e+5``, ``3.0e-4`` stays: the spelling PyYAML reads as a float."""
+    mantissa, exponent = re.split("[eE]", text.strip())
+    if "." not in mantissa:
+        mantissa += ".0"
+    if exponent[0] not in "+-":
+        exponent = "+" + exponent
+    return f"{mantissa}e{exponent}"
 
 
 #: Questions whose answers are words of the shared vocabulary: their choices must be

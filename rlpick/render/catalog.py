@@ -119,6 +119,9 @@ def algorithm_view(algorithm: Algorithm, catalog: Catalog, console: Console) -> 
     _related(algorithm, catalog, console)
     console.print()
     command = run_command(a)
+    for spec in a.run:
+        if spec.note:
+            console.print(f"[dim]{escape(spec.runner)} runner: {escape(spec.note)}[/]")
     if command:
         console.print(
             "[bold]Run it:[/] "
