@@ -34,6 +34,7 @@ from types import ModuleType
 from typing import TYPE_CHECKING, Any
 
 from rlpick.errors import MissingDependencyError, RlpickError, UsageError
+from rlpick.runners import RUNNERS
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -93,17 +94,10 @@ IMPALA_CONTINUOUS_NOTE = (
 #: Catalog ids RLlib runs under another algorithm, and why (said in the output).
 STAND_INS: dict[str, tuple[str, str]] = {"ape_x": ("appo", APE_X_NOTE)}
 
-#: Run settings rlpick reads from options and catalog defaults (everything else in the
-#: defaults is an RLlib config value).
-RUN_SETTINGS = (
-    "timesteps",
-    "iterations",
-    "stop_reward",
-    "num_env_runners",
-    "num_envs_per_runner",
-    "num_learners",
-    "gpus_per_learner",
-)
+#: Run settings rlpick reads from options and catalog defaults: the registry's rllib options
+#: but the connection and the free-form ones (everything else in the defaults is an RLlib
+#: config value).
+RUN_SETTINGS = tuple(sorted(RUNNERS["rllib"].options - {"address", "hyperparam", "env_kwargs"}))
 #: rlpick's own defaults for every RLlib run; the catalog entry's run block overrides them.
 BASE_SETTINGS: dict[str, Any] = {
     "num_env_runners": 1,
