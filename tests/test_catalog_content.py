@@ -165,6 +165,50 @@ def test_other_implementation_paths_are_well_formed(catalog: Catalog) -> None:
     assert bad == []
 
 
+#: Tianshou 2.0 (2025) moved its algorithms from tianshou.policy.*Policy to tianshou.algorithm
+#: (checked against the tianshou 2.0.1 wheel: tianshou/algorithm/__init__.py).
+TIANSHOU_2 = {
+    "A2C",
+    "BDQN",
+    "C51",
+    "DDPG",
+    "DQN",
+    "DiscreteSAC",
+    "FQF",
+    "ICMOffPolicyWrapper",
+    "IQN",
+    "NPG",
+    "PPO",
+    "PSRL",
+    "QRDQN",
+    "REDQ",
+    "RainbowDQN",
+    "Reinforce",
+    "SAC",
+    "TD3",
+    "TRPO",
+}
+
+
+def test_tianshou_paths_use_the_2x_names(catalog: Catalog) -> None:
+    paths = [
+        (a.id, i.path)
+        for a in catalog.algorithms
+        for i in a.implementations
+        if i.library == "tianshou"
+    ]
+    assert len(paths) >= 20
+    stale = [
+        (algorithm_id, path)
+        for algorithm_id, path in paths
+        if not (
+            path.startswith("tianshou.data.")
+            or path.removeprefix("tianshou.algorithm.") in TIANSHOU_2
+        )
+    ]
+    assert stale == []
+
+
 # An expert-readable table: id, the property, the value it must have (or contain).
 SPOT_CHECKS = [
     ("sac", "regimes", "off_policy"),

@@ -62,7 +62,8 @@ implementations:
   - library: stable_baselines3
     path: stable_baselines3.A2C
   - library: tianshou
-    path: tianshou.policy.A2CPolicy
+    path: tianshou.algorithm.A2C
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.A2CPolicy.
 related:
   - id: a3c
     relation: variant_of

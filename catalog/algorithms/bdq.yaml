@@ -57,8 +57,8 @@ key_hyperparameters:
     description: Steps between target-network syncs.
 implementations:
   - library: tianshou
-    path: tianshou.policy.BranchingDQNPolicy
-    notes: Continuous tasks need a wrapper that discretises each action dimension; Tianshou 1.x API.
+    path: tianshou.algorithm.BDQN
+    notes: Continuous tasks need a wrapper that discretises each action dimension. Tianshou 2.x name; 1.x called it tianshou.policy.BranchingDQNPolicy.
 related:
   - id: dueling_dqn
     relation: improves_on

@@ -64,8 +64,8 @@ implementations:
     path: cleanrl/c51.py
     notes: Also c51_atari.py and JAX variants.
   - library: tianshou
-    path: tianshou.policy.C51Policy
-    notes: Tianshou 1.x API.
+    path: tianshou.algorithm.C51
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.C51Policy.
   - library: rllib
     path: ray.rllib.algorithms.dqn.DQNConfig
     notes: Set num_atoms > 1 (with v_min / v_max).

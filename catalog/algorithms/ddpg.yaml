@@ -64,7 +64,8 @@ implementations:
   - library: cleanrl
     path: cleanrl/ddpg_continuous_action.py
   - library: tianshou
-    path: tianshou.policy.DDPGPolicy
+    path: tianshou.algorithm.DDPG
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.DDPGPolicy.
   - library: d3rlpy
     path: d3rlpy.algos.DDPGConfig
 related:

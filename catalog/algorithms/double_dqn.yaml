@@ -62,8 +62,8 @@ implementations:
     path: ray.rllib.algorithms.dqn.DQNConfig
     notes: double_q=True is the default.
   - library: tianshou
-    path: tianshou.policy.DQNPolicy
-    notes: is_double flag; Tianshou 1.x API (v2 is not backwards compatible).
+    path: tianshou.algorithm.DQN
+    notes: is_double flag. Tianshou 2.x name; 1.x called it tianshou.policy.DQNPolicy.
   - library: d3rlpy
     path: d3rlpy.algos.DoubleDQNConfig
 related:

@@ -71,7 +71,8 @@ implementations:
   - library: cleanrl
     path: cleanrl/dqn.py
   - library: tianshou
-    path: tianshou.policy.DQNPolicy
+    path: tianshou.algorithm.DQN
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.DQNPolicy.
 related:
   - id: ppo
     relation: alternative_to

@@ -57,8 +57,8 @@ key_hyperparameters:
     description: Optimiser step size.
 implementations:
   - library: tianshou
-    path: tianshou.policy.DQNPolicy
-    notes: Tianshou trains Q-networks with a recurrent network on POMDPs (stacked sequence sampling); not a paper-exact DRQN. Tianshou 1.x API.
+    path: tianshou.algorithm.DQN
+    notes: Tianshou trains Q-networks with a recurrent network on POMDPs (stacked sequence sampling); not a paper-exact DRQN. Tianshou 2.x name; 1.x called it tianshou.policy.DQNPolicy.
 related:
   - id: dqn
     relation: improves_on

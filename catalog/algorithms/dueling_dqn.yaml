@@ -59,8 +59,8 @@ implementations:
     path: ray.rllib.algorithms.dqn.DQNConfig
     notes: dueling=True is the default.
   - library: tianshou
-    path: tianshou.policy.DQNPolicy
-    notes: Give the policy a network built with dueling heads (dueling_param); Tianshou 1.x API.
+    path: tianshou.algorithm.DQN
+    notes: Give the policy a network built with dueling heads (dueling_param). Tianshou 2.x name; 1.x called it tianshou.policy.DQNPolicy.
 related:
   - id: dqn
     relation: improves_on

@@ -56,8 +56,8 @@ key_hyperparameters:
     description: Learning rate of the quantile-value network.
 implementations:
   - library: tianshou
-    path: tianshou.policy.FQFPolicy
-    notes: Tianshou 1.x API.
+    path: tianshou.algorithm.FQF
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.FQFPolicy.
   - library: di_engine
     path: ding.policy.FQFPolicy
 related:

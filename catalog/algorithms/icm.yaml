@@ -65,8 +65,8 @@ implementations:
     path: ray.rllib.utils.exploration.curiosity.Curiosity
     notes: Old API stack exploration plug-in.
   - library: tianshou
-    path: tianshou.policy.ICMPolicy
-    notes: Wraps another policy; uses the discrete-action IntrinsicCuriosityModule.
+    path: tianshou.algorithm.ICMOffPolicyWrapper
+    notes: Wraps another policy; uses the discrete-action IntrinsicCuriosityModule. Tianshou 2.x name; 1.x called it tianshou.policy.ICMPolicy.
   - library: di_engine
     path: ding.reward_model.ICMRewardModel
 related:

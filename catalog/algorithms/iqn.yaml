@@ -60,8 +60,8 @@ key_hyperparameters:
     description: Size of the cosine embedding of the quantile level.
 implementations:
   - library: tianshou
-    path: tianshou.policy.IQNPolicy
-    notes: Tianshou 1.x API.
+    path: tianshou.algorithm.IQN
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.IQNPolicy.
   - library: di_engine
     path: ding.policy.IQNPolicy
   - library: dopamine

@@ -59,8 +59,8 @@ key_hyperparameters:
     description: Advantage-estimation trade-off when a critic is used.
 implementations:
   - library: tianshou
-    path: tianshou.policy.NPGPolicy
-    notes: Tianshou 1.x API.
+    path: tianshou.algorithm.NPG
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.NPGPolicy.
   - library: omnisafe
     path: omnisafe.algorithms.NaturalPG
     notes: Unconstrained base algorithm of OmniSafe's safe-RL suite.

@@ -59,8 +59,8 @@ implementations:
     path: cleanrl/rainbow_atari.py
     notes: Noisy layers as part of the Rainbow agent.
   - library: tianshou
-    path: tianshou.policy.RainbowPolicy
-    notes: Noisy linear layers inside Tianshou's Rainbow; Tianshou 1.x API.
+    path: tianshou.algorithm.RainbowDQN
+    notes: Noisy linear layers inside Tianshou's Rainbow. Tianshou 2.x name; 1.x called it tianshou.policy.RainbowPolicy.
 related:
   - id: epsilon_greedy
     relation: alternative_to

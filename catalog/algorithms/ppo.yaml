@@ -72,7 +72,8 @@ implementations:
   - library: cleanrl
     path: cleanrl/ppo.py
   - library: tianshou
-    path: tianshou.policy.PPOPolicy
+    path: tianshou.algorithm.PPO
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.PPOPolicy.
 related:
   - id: sac
     relation: alternative_to

@@ -63,8 +63,8 @@ key_hyperparameters:
     description: Discount used when solving the sampled MDP.
 implementations:
   - library: tianshou
-    path: tianshou.algorithm.modelbased.psrl.PSRL
-    notes: Tianshou v2 (with PSRLPolicy); v1 exposed tianshou.policy.PSRLPolicy. Discrete observations only.
+    path: tianshou.algorithm.PSRL
+    notes: Tianshou 2.x name (the algorithm; PSRLPolicy is its policy); 1.x called it tianshou.policy.PSRLPolicy. Discrete observations only.
 related:
   - id: thompson_sampling
     relation: variant_of

@@ -59,7 +59,8 @@ implementations:
   - library: sb3_contrib
     path: sb3_contrib.QRDQN
   - library: tianshou
-    path: tianshou.policy.QRDQNPolicy
+    path: tianshou.algorithm.QRDQN
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.QRDQNPolicy.
 related:
   - id: dqn
     relation: improves_on

@@ -70,8 +70,8 @@ implementations:
   - library: cleanrl
     path: cleanrl/rainbow_atari.py
   - library: tianshou
-    path: tianshou.policy.RainbowPolicy
-    notes: Tianshou 1.x API.
+    path: tianshou.algorithm.RainbowDQN
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.RainbowPolicy.
   - library: di_engine
     path: ding.policy.RainbowDQNPolicy
   - library: dopamine

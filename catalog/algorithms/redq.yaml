@@ -62,7 +62,8 @@ key_hyperparameters:
     description: Adam step size, as in SAC.
 implementations:
   - library: tianshou
-    path: tianshou.policy.REDQPolicy
+    path: tianshou.algorithm.REDQ
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.REDQPolicy.
 related:
   - id: sac
     relation: improves_on

@@ -60,8 +60,8 @@ key_hyperparameters:
     description: What is subtracted from the return (none, running mean, or a learned value function).
 implementations:
   - library: tianshou
-    path: tianshou.policy.PGPolicy
-    notes: Tianshou 1.x API.
+    path: tianshou.algorithm.Reinforce
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.PGPolicy.
   - library: torchrl
     path: torchrl.objectives.ReinforceLoss
     notes: Loss module; you assemble the training loop.

@@ -72,7 +72,8 @@ implementations:
   - library: cleanrl
     path: cleanrl/sac_continuous_action.py
   - library: tianshou
-    path: tianshou.policy.SACPolicy
+    path: tianshou.algorithm.SAC
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.SACPolicy.
 related:
   - id: ppo
     relation: alternative_to

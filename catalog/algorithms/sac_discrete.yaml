@@ -61,7 +61,8 @@ key_hyperparameters:
     description: Polyak averaging rate of the target critics (or use periodic hard updates).
 implementations:
   - library: tianshou
-    path: tianshou.policy.DiscreteSACPolicy
+    path: tianshou.algorithm.DiscreteSAC
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.DiscreteSACPolicy.
   - library: cleanrl
     path: cleanrl/sac_atari.py
     notes: Atari (pixel) version.

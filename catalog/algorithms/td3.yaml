@@ -63,7 +63,8 @@ implementations:
   - library: cleanrl
     path: cleanrl/td3_continuous_action.py
   - library: tianshou
-    path: tianshou.policy.TD3Policy
+    path: tianshou.algorithm.TD3
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.TD3Policy.
   - library: d3rlpy
     path: d3rlpy.algos.TD3Config
 related:

@@ -63,7 +63,8 @@ implementations:
   - library: sb3_contrib
     path: sb3_contrib.TRPO
   - library: tianshou
-    path: tianshou.policy.TRPOPolicy
+    path: tianshou.algorithm.TRPO
+    notes: Tianshou 2.x name; 1.x called it tianshou.policy.TRPOPolicy.
 related:
   - id: natural_policy_gradient
     relation: improves_on
