@@ -17,7 +17,8 @@ def pyplot() -> Any:
 
 
 def save(fig: Any, path: Path) -> Path:
-    fig.tight_layout()
+    if fig.get_layout_engine() is None:  # a figure may bring its own (constrained)
+        fig.tight_layout()
     fig.savefig(path, dpi=120)
     pyplot().close(fig)
     return path

@@ -277,3 +277,38 @@ def test_importing_the_cli_stays_light() -> None:
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_finite_horizon_plots_show_several_time_steps(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from rlpick.mdp import backward_induction, plot
+    from rlpick.mdp.generate import random_sparse
+    from rlpick.mdp.gym import from_env
+
+    figures: list[object] = []
+    real_save = plot.save
+    monkeypatch.setattr(
+        plot, "save", lambda fig, path: (figures.append(fig), real_save(fig, path))[1]
+    )
+    import gymnasium as gym
+
+    grid = from_env(gym.make("FrozenLake-v1"), 1.0)
+    sol = backward_induction(grid, horizon=20, gamma=1.0)
+    png = plot.plot_solution(grid, sol.V, sol.policy, tmp_path / "grid.png", "t")
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    panels = [ax for ax in figures[0].axes if ax.get_title().startswith("t = ")]  # type: ignore[attr-defined]
+    assert [ax.get_title() for ax in panels] == [
+        "t = 0 (20 steps to go)",
+        "t = 6 (14 steps to go)",
+        "t = 13 (7 steps to go)",
+        "t = 19 (1 step to go)",
+    ]
+    # one colour scale for all panels: V_19 (one step left) is drawn on V_0's scale
+    assert len({ax.images[0].get_clim() for ax in panels}) == 1
+
+    flat = random_sparse(30, 3, 4, np.random.default_rng(0), 1.0)
+    sol = backward_induction(flat, horizon=8, gamma=1.0)
+    plot.plot_solution(flat, sol.V, sol.policy, tmp_path / "flat.png", "t")
+    images = [ax.images[0].get_array().shape for ax in figures[1].axes if ax.images]  # type: ignore[attr-defined]
+    assert images == [(8, 30), (8, 30)]  # V_t and pi_t over (t, s)

@@ -380,7 +380,7 @@ def run(request: RunRequest) -> ExactResult:
         from rlpick.mdp.plot import plot_solution
 
         title = f"{algorithm} on {mdp.name} (gamma {solution.gamma:g})"
-        plot_solution(mdp, solution.values, solution.first_policy, run_dir / "values.png", title)
+        plot_solution(mdp, solution.V, solution.policy, run_dir / "values.png", title)
         written.append("values.png")
     result = ExactResult(
         algorithm=algorithm,
