@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import doctest
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -11,12 +12,13 @@ import pytest
 import yaml
 from scipy.sparse import csr_array
 
+import rlpick.mdp.model as model_module
 import rlpick.mdp.solvers
 from rlpick.errors import RlpickError, UsageError
 from rlpick.mdp import make_mdp, policy_iteration, value_iteration
 from rlpick.mdp.files import load
 from rlpick.mdp.generate import from_spec, parse_spec, random_sparse
-from rlpick.mdp.model import dense_limit_bytes
+from rlpick.mdp.model import TabularMDP, dense_limit_bytes
 
 TWO_STATE_V = np.array([42.44186046511628, 36.04651162790698])
 P2 = np.array([[[0.5, 0.5], [0.8, 0.2]], [[0.0, 1.0], [0.1, 0.9]]])
@@ -90,6 +92,128 @@ def test_dense_model_too_large_for_memory_is_a_clear_error() -> None:
     with pytest.raises(RlpickError, match="more than the memory available") as err:
         from_spec(f"random:states={states},actions=4")
     assert "sparse form" in (err.value.hint or "")
+
+
+# -- the blocked validating pass over a dense P ----------------------------------------------
+
+
+def _sparse_at_heart(n_states: int, n_actions: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """A dense (A, S, S) array holding a model with 3 successors per pair."""
+    model = random_sparse(n_states, n_actions, 3, np.random.default_rng(seed), 0.9)
+    return model.P.toarray().reshape(n_actions, n_states, n_states), model.R
+
+
+@pytest.fixture(params=["dense", "sparsified"])
+def blocked(request: pytest.FixtureRequest, monkeypatch: pytest.MonkeyPatch) -> str:
+    """Blocks of 3 rows, and (``sparsified``) CSR collection from 64 entries on."""
+    monkeypatch.setattr(model_module, "SCAN_BLOCK_BYTES", 3 * 8 * 30)
+    if request.param == "sparsified":
+        monkeypatch.setattr(model_module, "SPARSIFY_MIN_SIZE", 64)
+    return str(request.param)
+
+
+@pytest.mark.parametrize("row", [0, 2, 3, 44, 58, 59])  # first, block ends and starts, last
+@pytest.mark.parametrize("value", [-0.25, np.nan])
+def test_a_bad_probability_is_found_in_any_block(blocked: str, row: int, value: float) -> None:
+    P, R = _sparse_at_heart(30, 2, seed=row)
+    P.reshape(60, 30)[row, 7] = value
+    a, s = divmod(row, 30)
+    with pytest.raises(RlpickError, match=f"non-negative: state {s} action {a} \\(min"):
+        make_mdp(P, R, 0.9)
+
+
+def test_bad_probabilities_in_several_blocks_are_all_counted(blocked: str) -> None:
+    P, R = _sparse_at_heart(30, 2, seed=1)
+    stacked = P.reshape(60, 30)
+    bad = [1, 4, 5, 20, 31, 40, 59]
+    for row in bad:
+        stacked[row, row % 30] = -1.0 if row % 2 else np.nan
+    with pytest.raises(RlpickError) as err:
+        make_mdp(P, R, 0.9)
+    text = err.value.message
+    assert "7 pairs in all" in text
+    assert "state 1 action 0 (min -1)" in text and "state 4 action 0 (min nan)" in text
+    assert text.index("state 1 action 0") < text.index("state 4 action 0")
+
+
+def test_row_sums_are_checked_across_block_boundaries(blocked: str) -> None:
+    P, R = _sparse_at_heart(30, 2, seed=2)
+    stacked = P.reshape(60, 30)
+    stacked[2] *= 1.5  # last row of the first block
+    stacked[3] *= 0.5  # first row of the second
+    stacked[59] *= 1 + 1e-7  # last row, beyond the tolerance
+    stacked[30] *= 1 + 1e-9  # within it
+    with pytest.raises(RlpickError) as err:
+        make_mdp(P, R, 0.9)
+    text = err.value.message
+    assert "state 2 action 0 (sums to 1.5); state 3 action 0 (sums to 0.5)" in text
+    assert "state 29 action 1" in text and "state 0 action 1" not in text
+    assert "3 pairs" not in text and text.count("sums to") == 3
+
+
+def test_the_pass_gives_row_sums_lookahead_and_csr(blocked: str) -> None:
+    P, R = _sparse_at_heart(30, 2, seed=3)
+    mdp = make_mdp(P, R, 0.9)
+    done = mdp.validated
+    assert done is not None and mdp.dense_pass is done
+    assert np.allclose(done.lookahead, mdp.stacked @ R.max(axis=1), rtol=0, atol=1e-12)
+    if blocked == "sparsified":
+        assert done.csr is not None and done.csr.has_canonical_format
+        assert np.array_equal(done.csr.toarray(), mdp.stacked)
+    else:
+        assert done.csr is None
+    assert not mdp.sparse  # the model keeps the caller's dense P either way
+
+
+def test_collection_stops_when_p_turns_out_dense(monkeypatch: pytest.MonkeyPatch) -> None:
+    # Rows 0..84 have 3 successors each, rows 85..99 are fully dense (20% non-zeros in all):
+    # the 64-row sample cannot rule CSR out, so the pass collects non-zeros until they pass
+    # 15%, in the block of rows 92 to 95, and checks the blocks from there on as dense ones.
+    monkeypatch.setattr(model_module, "SCAN_BLOCK_BYTES", 4 * 8 * 50)
+    monkeypatch.setattr(model_module, "SPARSIFY_MIN_SIZE", 64)
+    model = random_sparse(50, 2, 3, np.random.default_rng(4), 0.9)
+    P = model.P.toarray().reshape(2, 50, 50)
+    P[1, 35:] = np.random.default_rng(5).random((15, 50))
+    P[1, 35:] /= P[1, 35:].sum(axis=1, keepdims=True)
+    mdp = make_mdp(P, model.R, 0.9)
+    assert mdp.validated is not None and mdp.validated.csr is None
+    assert np.allclose(mdp.validated.lookahead, mdp.stacked @ model.R.max(axis=1), atol=1e-12)
+    for row in (5, 88, 99):  # blocks checked from their non-zeros, a block checked as dense
+        bad = P.copy()
+        bad.reshape(100, 50)[row, 0] = -0.5
+        with pytest.raises(RlpickError, match=f"state {row % 50} action {row // 50} \\("):
+            make_mdp(bad, model.R, 0.9)
+
+
+@pytest.mark.parametrize("blocks", [1 << 20, 3 * 8 * 400])
+def test_sparsified_and_dense_sweeps_give_identical_solutions(
+    blocks: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setattr(model_module, "SCAN_BLOCK_BYTES", blocks)
+    P, R = _sparse_at_heart(400, 3, seed=6)
+    sparsified = make_mdp(P, R, 0.95)
+    assert sparsified.validated is not None and sparsified.validated.csr is not None
+    monkeypatch.setattr(model_module, "SPARSIFY_MIN_SIZE", P.size + 1)
+    dense = make_mdp(P, R, 0.95)
+    assert dense.validated is not None and dense.validated.csr is None
+    from_csr = make_mdp(csr_array(P.reshape(1200, 400)), R, 0.95)
+    for solve in (value_iteration, policy_iteration):
+        a, b, c = solve(sparsified), solve(dense), solve(from_csr)
+        assert a.iterations == b.iterations == c.iterations
+        assert np.array_equal(a.policy, b.policy) and np.array_equal(a.policy, c.policy)
+        assert np.allclose(a.V, b.V, rtol=0, atol=1e-10)
+        assert np.allclose(a.V, c.V, rtol=0, atol=1e-10)
+
+
+def test_the_pass_is_not_used_for_another_p_or_r() -> None:
+    P, R = _sparse_at_heart(30, 2, seed=7)
+    mdp = make_mdp(P, R, 0.9)
+    assert mdp.with_gamma(0.5).dense_pass is mdp.validated  # gamma plays no part in it
+    other = replace(mdp, R=R + 1.0)
+    assert other.dense_pass is not mdp.validated
+    assert np.allclose(other.dense_pass.lookahead, mdp.validated.lookahead + 1.0)  # type: ignore[union-attr]
+    direct = TabularMDP(P=P, R=R, gamma=0.9, terminal=mdp.terminal, start=mdp.start)
+    assert np.array_equal(value_iteration(direct).V, value_iteration(mdp).V)
 
 
 # -- random: -------------------------------------------------------------------------------

@@ -37,6 +37,13 @@ BoolArray = NDArray[np.bool_]
 ROW_SUM_TOLERANCE = 1e-8
 #: How many offending (state, action) pairs an error message lists.
 SHOWN_PROBLEMS = 5
+#: A dense P is checked in blocks of rows of about this many bytes: each block stays in the
+#: L2 cache while every check on it runs, so validation reads P from memory once.
+SCAN_BLOCK_BYTES = 1 << 20
+#: A dense P with at least this many entries and a smaller share of non-zeros than
+#: SPARSIFY_DENSITY is also converted to CSR by that pass; the solvers sweep the CSR form.
+SPARSIFY_MIN_SIZE = 1 << 16
+SPARSIFY_DENSITY = 0.15
 
 
 @dataclass(frozen=True)
@@ -50,6 +57,26 @@ class GridInfo:
     shape: tuple[int, int]
     cells: tuple[str, ...]
     arrows: tuple[str, ...]
+
+
+@dataclass(frozen=True, eq=False)
+class DensePass:
+    """What the one validating pass over a dense P computed besides the checks.
+
+    * ``csr``: the stacked (A*S, S) view in CSR form when P is mostly zeros (see
+      SPARSIFY_DENSITY), which the solvers sweep instead; else None.
+    * ``lookahead``: ``stacked @ R.max(axis=1)``, row a*S + s being the expected best
+      immediate reward one step after (s, a). Value iteration from V = 0 reaches
+      V = max_a R after one sweep, so its first sweep that reads P needs exactly this
+      product (one more column in the validating pass rather than one more pass over P).
+    * ``P`` and ``R``: the arrays it was computed from (a model whose P or R differ does not
+      use it).
+    """
+
+    P: FloatArray
+    R: FloatArray
+    csr: Any
+    lookahead: FloatArray
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,6 +94,8 @@ class TabularMDP:
     grid: GridInfo | None = None
     notes: tuple[str, ...] = field(default=())
     time_limit: int | None = None
+    #: What make_mdp's validating pass over a dense P computed (see DensePass).
+    validated: DensePass | None = field(default=None, repr=False, compare=False)
 
     @property
     def n_states(self) -> int:
@@ -90,6 +119,14 @@ class TabularMDP:
         if self.sparse:
             return self.P
         return self.P.reshape(self.n_actions * self.n_states, self.n_states)
+
+    @cached_property
+    def dense_pass(self) -> DensePass:
+        """``validated`` when it belongs to this P and R, else the same pass run now (dense P)."""
+        done = self.validated
+        if done is not None and done.P is self.P and done.R is self.R:
+            return done
+        return _scan_dense(self.P, self.R, where=self.name)
 
     @cached_property
     def reward_flat(self) -> FloatArray:
@@ -179,16 +216,19 @@ def validate(
     where: str = "model",
     state_names: tuple[str, ...] | None = None,
     action_names: tuple[str, ...] | None = None,
-) -> None:
+) -> DensePass | None:
     """Shapes consistent; probabilities finite, non-negative, rows summing to 1 (O(nnz)).
 
     Errors name the offending (state, action) pairs: a few of them and how many in all.
+    A dense P is read from memory once (see _scan_dense); what that pass computed besides
+    the checks is returned (None for a sparse P).
     """
     if R.ndim != 2:
         raise RlpickError(f"{where}: R must have shape (S, A), got shape {R.shape}")
     n_states, n_actions = R.shape
     if n_states < 1 or n_actions < 1:
         raise RlpickError(f"{where}: the model needs at least one state and one action")
+    done = None
     if isinstance(P, np.ndarray):
         if P.shape != (n_actions, n_states, n_states):
             raise RlpickError(
@@ -196,15 +236,7 @@ def validate(
                 f"to match R {R.shape}, got {P.shape}",
                 hint="P[a, s, s'] is the probability of s' after action a in state s; R[s, a]",
             )
-        stacked = P.reshape(n_actions * n_states, n_states)
-        lowest = np.min(stacked, axis=1)
-        bad = np.flatnonzero(~(lowest >= 0))  # NaN fails too
-        if bad.size:
-            raise RlpickError(
-                f"{where}: transition probabilities must be finite and non-negative: "
-                + _problem_rows("min", bad, lowest[bad], n_states, state_names, action_names)
-            )
-        sums = stacked @ np.ones(n_states)
+        done = _scan_dense(P, R, where=where, state_names=state_names, action_names=action_names)
     else:
         if P.shape != (n_actions * n_states, n_states):
             raise RlpickError(
@@ -224,14 +256,7 @@ def validate(
         nonempty = np.flatnonzero(np.diff(P.indptr))
         if nonempty.size:
             sums[nonempty] = np.add.reduceat(data, P.indptr[nonempty])
-    off = np.abs(sums - 1.0)
-    bad = np.flatnonzero(~(off <= ROW_SUM_TOLERANCE))
-    if bad.size:
-        raise RlpickError(
-            f"{where}: each row P(. | s, a) must sum to 1 (within {ROW_SUM_TOLERANCE:g}): "
-            + _problem_rows("sums to", bad, sums[bad], n_states, state_names, action_names),
-            hint="every (state, action) pair needs outcomes whose probabilities add up to 1",
-        )
+        _check_sums(sums, where, n_states, state_names, action_names)
     if not np.all(np.isfinite(R)):
         bad_s, bad_a = np.nonzero(~np.isfinite(R))
         rows = bad_a.astype(np.int64) * n_states + bad_s
@@ -239,6 +264,121 @@ def validate(
             f"{where}: rewards must be finite: "
             + _problem_rows("reward", rows, R[bad_s, bad_a], n_states, state_names, action_names)
         )
+    return done
+
+
+def _check_sums(
+    sums: FloatArray,
+    where: str,
+    n_states: int,
+    states: tuple[str, ...] | None,
+    actions: tuple[str, ...] | None,
+) -> None:
+    off = np.abs(sums - 1.0)
+    bad = np.flatnonzero(~(off <= ROW_SUM_TOLERANCE))  # NaN fails too
+    if bad.size:
+        raise RlpickError(
+            f"{where}: each row P(. | s, a) must sum to 1 (within {ROW_SUM_TOLERANCE:g}): "
+            + _problem_rows("sums to", bad, sums[bad], n_states, states, actions),
+            hint="every (state, action) pair needs outcomes whose probabilities add up to 1",
+        )
+
+
+def _scan_dense(
+    P: FloatArray,
+    R: FloatArray,
+    *,
+    where: str,
+    state_names: tuple[str, ...] | None = None,
+    action_names: tuple[str, ...] | None = None,
+) -> DensePass:
+    """Check a dense (A, S, S) P in one pass from memory, in row blocks that stay in cache.
+
+    Each block of the stacked (A*S, S) view gets its minimum (negative or NaN fails) and one
+    matrix product with [1, max_a R] (the row sums and DensePass.lookahead). When a sample
+    of rows says P may be mostly zeros, blocks instead give up their non-zeros (kept for the
+    CSR form; their sums, minimum and lookahead come from those), until there are too many
+    for CSR to pay, and the remaining blocks are checked as dense ones.
+    """
+    n_states, n_actions = R.shape
+    stacked = P.reshape(n_actions * n_states, n_states)
+    n_rows = stacked.shape[0]
+    step = max(1, SCAN_BLOCK_BYTES // (8 * n_states))
+    best = R.max(axis=1)
+    weights = np.asfortranarray(np.stack([np.ones(n_states), best], axis=1))
+    products = np.empty((n_rows, 2))  # per row: sum, and P(. | s, a) @ best
+    collect = stacked.size >= SPARSIFY_MIN_SIZE and _sample_is_sparse(stacked)
+    budget = SPARSIFY_DENSITY * stacked.size
+    mask = np.empty((step, n_states), dtype=bool) if collect else None
+    found: list[IntArray] = []  # flat indices of the non-zeros of rows [0, sparse_rows)
+    n_found = sparse_rows = 0
+    failing: list[int] = []  # first rows of dense blocks with a negative or NaN entry
+    # A non-finite R (refused below) makes the products NaN; that is no reason to warn.
+    with np.errstate(invalid="ignore", over="ignore"):
+        for lo in range(0, n_rows, step):
+            block = stacked[lo : lo + step]
+            if mask is not None:
+                nonzero = np.flatnonzero(np.not_equal(block, 0.0, out=mask[: len(block)]))
+                n_found += nonzero.size
+                if n_found < budget:
+                    found.append(nonzero + lo * n_states)
+                    sparse_rows = lo + len(block)
+                    continue
+                mask = None  # too many non-zeros for CSR to pay: this block on is dense
+            if not block.min() >= 0:
+                failing.append(lo)
+            np.dot(block, weights, out=products[lo : lo + len(block)])
+    flat = np.concatenate(found) if found else np.zeros(0, dtype=np.int64)
+    data = stacked.reshape(-1)[flat]
+    rows, cols = np.divmod(flat, n_states)
+    bad = [np.unique(rows[~(data >= 0)])]
+    for lo in failing:
+        lowest = np.min(stacked[lo : lo + step], axis=1)
+        bad.append(lo + np.flatnonzero(~(lowest >= 0)))
+    bad_rows = np.concatenate(bad)
+    if bad_rows.size:
+        raise RlpickError(
+            f"{where}: transition probabilities must be finite and non-negative: "
+            + _problem_rows(
+                "min",
+                bad_rows,
+                np.min(stacked[bad_rows[:SHOWN_PROBLEMS]], axis=1),
+                n_states,
+                state_names,
+                action_names,
+            )
+        )
+    if sparse_rows:
+        products[:sparse_rows, 0] = np.bincount(rows, weights=data, minlength=sparse_rows)
+        products[:sparse_rows, 1] = np.bincount(
+            rows, weights=data * best[cols], minlength=sparse_rows
+        )
+    _check_sums(products[:, 0], where, n_states, state_names, action_names)
+    csr = None
+    if mask is not None:
+        csr = _csr_from_nonzeros(rows, cols, data, stacked.shape)
+    return DensePass(P=P, R=R, csr=csr, lookahead=products[:, 1].copy())
+
+
+def _sample_is_sparse(stacked: FloatArray) -> bool:
+    """Whether a sample of 64 rows leaves P possibly under SPARSIFY_DENSITY non-zeros."""
+    rows = np.linspace(0, stacked.shape[0] - 1, num=min(64, stacked.shape[0])).astype(np.int64)
+    return bool(np.count_nonzero(stacked[rows]) < 2 * SPARSIFY_DENSITY * stacked[rows].size)
+
+
+def _csr_from_nonzeros(
+    rows: IntArray, cols: IntArray, data: FloatArray, shape: tuple[int, int]
+) -> csr_array:
+    """CSR straight from row-major non-zeros (already in CSR order; no sort needed)."""
+    from scipy.sparse import csr_array
+
+    n_rows, n_cols = shape
+    index_dtype = np.int32 if n_rows * n_cols < 2**31 else np.int64
+    indptr = np.zeros(n_rows + 1, dtype=index_dtype)
+    np.cumsum(np.bincount(rows, minlength=n_rows), out=indptr[1:])
+    out = csr_array((data, cols.astype(index_dtype), indptr), shape=shape)
+    out.has_sorted_indices = True
+    return out
 
 
 def _absorb_terminals(P: Any, R: FloatArray, terminal: BoolArray) -> tuple[Any, FloatArray]:
@@ -338,7 +478,7 @@ def make_mdp(
         not isinstance(P, np.ndarray) and P.shape == (n_actions * n_states, n_states)
     ):
         P, R = _absorb_terminals(P, R, term)
-    validate(P, R, where=where, state_names=state_names, action_names=action_names)
+    done = validate(P, R, where=where, state_names=state_names, action_names=action_names)
     return TabularMDP(
         P=P,
         R=R,
@@ -351,6 +491,7 @@ def make_mdp(
         grid=grid,
         notes=notes,
         time_limit=time_limit,
+        validated=done,
     )
 
 

@@ -78,10 +78,6 @@ class _Bellman:
     #: Models up to this many stored probabilities get gamma folded into a copy of P,
     #: which saves one vector operation per sweep (what matters on tiny models).
     FOLD_GAMMA_MAX_NNZ = 1 << 20
-    #: Dense models with at least this many entries and a smaller share of non-zeros than
-    #: SPARSIFY_DENSITY are swept in CSR form.
-    SPARSIFY_MIN_SIZE = 1 << 16
-    SPARSIFY_DENSITY = 0.15
 
     def __init__(self, mdp: TabularMDP, gamma: float) -> None:
         self.mdp = mdp
@@ -93,9 +89,14 @@ class _Bellman:
         self.scaled = np.empty(self.S)
         P2 = mdp.stacked
         self.sparse = mdp.sparse
-        if not self.sparse and P2.size >= self.SPARSIFY_MIN_SIZE and _mostly_zeros(P2):
-            P2 = _dense_to_csr(P2)
-            self.sparse = True
+        #: P @ max_a R when make_mdp's validating pass computed it (see DensePass).
+        self.lookahead: FloatArray | None = None
+        if not self.sparse:
+            done = mdp.dense_pass
+            self.lookahead = done.lookahead
+            if done.csr is not None:  # a dense array that is mostly zeros: sweep it as CSR
+                P2 = done.csr
+                self.sparse = True
         # Folding gamma into P costs a copy; it pays only for tiny sparse models.
         self.folded = self.sparse and P2.nnz <= self.FOLD_GAMMA_MAX_NNZ
         self._kernel = _csr_kernel() if self.sparse else None
@@ -126,34 +127,11 @@ class _Bellman:
             np.add(op @ x, self.r, out=self.q)
         return self.q.reshape(self.A, self.S)
 
-
-def _mostly_zeros(P2: FloatArray) -> bool:
-    """Whether a dense (A*S, S) array has under SPARSIFY_DENSITY non-zeros.
-
-    A sample of rows decides first, so that a truly dense model costs no extra pass.
-    """
-    limit = _Bellman.SPARSIFY_DENSITY
-    rows = np.linspace(0, P2.shape[0] - 1, num=min(64, P2.shape[0])).astype(np.int64)
-    if np.count_nonzero(P2[rows]) >= 2 * limit * rows.size * P2.shape[1]:
-        return False
-    return bool(np.count_nonzero(P2) < limit * P2.size)
-
-
-def _dense_to_csr(P2: FloatArray) -> Any:
-    """CSR straight from the row-major non-zeros (already in CSR order; no sort needed)."""
-    from scipy.sparse import csr_array
-
-    n_rows, n_cols = P2.shape
-    flat = np.flatnonzero(P2)
-    index_dtype = np.int32 if P2.size < 2**31 else np.int64
-    rows, cols = np.divmod(flat, n_cols)
-    indptr = np.zeros(n_rows + 1, dtype=index_dtype)
-    np.cumsum(np.bincount(rows, minlength=n_rows), out=indptr[1:])
-    out = csr_array(
-        (P2.reshape(-1)[flat], cols.astype(index_dtype), indptr), shape=(n_rows, n_cols)
-    )
-    out.has_sorted_indices = True
-    return out
+    def from_product(self, product: FloatArray) -> FloatArray:
+        """What ``self(V)`` returns, given P @ V over the stacked view (no pass over P)."""
+        np.multiply(product, self.gamma, out=self.q)
+        self.q += self.r
+        return self.q.reshape(self.A, self.S)
 
 
 def _csr_kernel() -> Any:
@@ -273,6 +251,9 @@ def value_iteration(
     converged = False
     iterations = 0
     q = mdp.R.T  # the first sweep from V = 0 is R itself: no pass over P
+    # The second is from V = max_a R: make_mdp's validating pass over a dense P computed
+    # P @ max_a R (DensePass.lookahead), so that sweep costs no pass over P either.
+    lookahead = bellman.lookahead
     diff = np.empty(mdp.n_states)
     while True:
         iterations += 1
@@ -287,7 +268,11 @@ def value_iteration(
         if iterations >= max_iter:
             break
         V, new = new, V
-        q = bellman(V)
+        q = (
+            bellman.from_product(lookahead)
+            if iterations == 1 and lookahead is not None
+            else bellman(V)
+        )
     cert = _certify(q, V, g)
     return cert.solution(
         "value_iteration",
