@@ -9,6 +9,7 @@ Sections (each prints a table):
    sparse models, same gamma, epsilon and stopping rule; checks the same iteration count and
    policy, and how far each one's V is from V* (policy iteration's exact answer);
 2. the dense Bellman sweep against a plain matrix-vector product of the same bytes;
+   then rlpick's end-to-end time on dense models counted in such passes over P;
 3. a sparse model with 1,000,000 states, 4 actions, 5 successors (run in a subprocess, so
    its peak memory is its own);
 4. gymnasium's tabular envs converted and solved, after the env is made.
@@ -103,6 +104,7 @@ def vs_pymdptoolbox(quick: bool) -> None:
     cases += [("sparse, 5 successors", 2000), ("sparse, 5 successors", 5000)]
     if not quick:
         cases += [("dense", 3000), ("sparse, 5 successors", 10000)]
+        cases += [("dense", 5000), ("dense, 5 successors", 5000)]
     A = 4
     for kind, S in cases:
         if kind == "dense":
@@ -154,6 +156,51 @@ def vs_pymdptoolbox(quick: bool) -> None:
             "speed-up",
             "rlpick max|V - V*|",
             "mdptoolbox max|V - V*|",
+        ],
+        rows,
+    )
+
+
+def dense_floor(quick: bool) -> None:
+    """Where rlpick's time goes on dense models, against one matrix-vector pass over P."""
+    rng = np.random.default_rng(2)
+    A = 4
+    rows = []
+    sizes = [2000] if quick else [2000, 5000]
+    for kind in ("dense", "dense, 5 successors"):
+        for S in sizes:
+            if kind == "dense":
+                P, R = dense_random(S, A, rng)
+            else:
+                model = random_sparse(S, A, 5, rng, GAMMA)
+                P, R = model.P.toarray().reshape(A, S, S), model.R
+            P2 = P.reshape(A * S, S)
+            x = rng.random(S)
+            t_mv, _ = best_of(lambda P2=P2, x=x: P2 @ x, 5)
+            t_make, mdp = best_of(lambda P=P, R=R: make_mdp(P, R, GAMMA), 5)
+            t_vi, sol = best_of(lambda mdp=mdp: value_iteration(mdp, epsilon=EPSILON), 5)
+            rows.append(
+                [
+                    kind,
+                    f"{S:,}",
+                    f"{t_mv * 1000:.1f}",
+                    f"{t_make * 1000:.1f}",
+                    f"{t_vi * 1000:.1f}",
+                    f"{sol.iterations}",
+                    f"{(t_make + t_vi) / t_mv:.2f}",
+                ]
+            )
+    table(
+        "Dense models: rlpick's end-to-end time in passes over P (A = 4, gamma = "
+        f"{GAMMA}, epsilon = {EPSILON}; CPU ms, best of 5)",
+        [
+            "model",
+            "S",
+            "one P @ x pass",
+            "make_mdp",
+            "value_iteration",
+            "iterations",
+            "total / one pass",
         ],
         rows,
     )
@@ -295,6 +342,7 @@ def main() -> None:
         pass
     gym_envs()
     sweep_bandwidth(args.quick)
+    dense_floor(args.quick)
     million_table()
     vs_pymdptoolbox(args.quick)
 
