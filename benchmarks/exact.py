@@ -92,6 +92,7 @@ def dense_random(S: int, A: int, rng: np.random.Generator) -> tuple[np.ndarray, 
 
 def vs_pymdptoolbox(quick: bool) -> None:
     try:
+        import mdptoolbox.example as mdptb_example
         import mdptoolbox.mdp as mdptb
         from scipy.sparse import csr_matrix
     except ImportError:
@@ -105,10 +106,19 @@ def vs_pymdptoolbox(quick: bool) -> None:
     if not quick:
         cases += [("dense", 3000), ("sparse, 5 successors", 10000)]
         cases += [("dense", 5000), ("dense, 5 successors", 5000)]
+    # pymdptoolbox's own example generators, dense arrays as they return them:
+    # forest management (A = 2, two successors per row) and rand (about half non-zeros).
+    cases += [("mdptoolbox forest", 500), ("mdptoolbox forest", 2000)]
+    cases += [("mdptoolbox rand", 500), ("mdptoolbox rand", 2000)]
     A = 4
     for kind, S in cases:
         if kind == "dense":
             P, R = dense_random(S, A, rng)
+        elif kind.startswith("mdptoolbox"):
+            np.random.seed(S)  # the generators draw from numpy's global state
+            P, R = mdptb_example.forest(S) if kind.endswith("forest") else mdptb_example.rand(S, A)
+            P = np.asarray(P)
+            R = np.asarray(R) if R.ndim == 2 else np.einsum("ast,ast->sa", P, R)
         else:
             model = random_sparse(S, A, 5, rng, GAMMA)
             R = model.R
@@ -144,7 +154,7 @@ def vs_pymdptoolbox(quick: bool) -> None:
             ]
         )
     table(
-        f"Value iteration vs pymdptoolbox (A = 4, gamma = {GAMMA}, epsilon = {EPSILON}, "
+        f"Value iteration vs pymdptoolbox (A = 4 but forest's 2, gamma = {GAMMA}, epsilon = {EPSILON}, "
         "end to end incl. set-up and validation; CPU ms, best of 3, pymdptoolbox once at the largest sizes)",
         [
             "model",
