@@ -315,7 +315,7 @@ class ThompsonSampling(BanditAlgorithm):
         resolved = self.resolve(problem, steps)
         assert isinstance(resolved, ThompsonSampling)
         if resolved.model == "beta":
-            return _BetaAgent(resolved, tally, rng)
+            return _BetaAgent(resolved, tally, steps, rng)
         return _GaussianTSAgent(resolved, problem.reward_sd(), tally, rng)
 
 
@@ -323,24 +323,30 @@ class _BetaAgent:
     """Beta-Bernoulli posteriors; ``rlpick.bandits.sampling`` draws them fast for shapes >= 1.
 
     Priors below 1 (Jeffreys' Beta(1/2, 1/2), say) use numpy's gamma sampler in float32:
-    Beta(a, b) = X / (X + Y) with X ~ Gamma(a), Y ~ Gamma(b).
+    Beta(a, b) = X / (X + Y) with X ~ Gamma(a), Y ~ Gamma(b). So do runs long enough for
+    a shape to pass 2^24, beyond which the fast sampler's float32 shapes would stop counting.
     """
 
-    def __init__(self, params: ThompsonSampling, tally: Tally, rng: np.random.Generator) -> None:
+    def __init__(
+        self, params: ThompsonSampling, tally: Tally, steps: int, rng: np.random.Generator
+    ) -> None:
         self.tally = tally
         self.rng = rng
         shape = tally.counts.shape
         a = np.full(shape, params.alpha)
         b = np.full(shape, params.beta)
-        self.fast = BetaSampler(a, b) if min(params.alpha, params.beta) >= 1 else None
-        self.a = a.astype(np.float32)
-        self.b = b.astype(np.float32)
+        fast = (
+            min(params.alpha, params.beta) >= 1 and max(params.alpha, params.beta) + steps < 2**24
+        )
+        self.fast = BetaSampler(a, b) if fast else None
+        self.a = a
+        self.b = b
         self.x = np.empty(shape, dtype=np.float32)
         self.y = np.empty(shape, dtype=np.float32)
 
     def choose(self, t: int) -> Array:
         if self.fast is not None:
-            return np.asarray(self.fast.sample(self.rng).argmax(axis=1))
+            return self.fast.choose(self.rng)
         x, y = self.x, self.y
         self.rng.standard_gamma(self.a, dtype=np.float32, out=x)
         self.rng.standard_gamma(self.b, dtype=np.float32, out=y)
@@ -349,10 +355,10 @@ class _BetaAgent:
         return np.asarray(x.argmax(axis=1))
 
     def learn(self, arms: Array, rewards: Array) -> None:
-        flat = self.tally.offsets + arms
         if self.fast is not None:
-            self.fast.add(flat, rewards)
+            self.fast.add(arms, rewards)
             return
+        flat = self.tally.offsets + arms
         self.a.reshape(-1)[flat] += rewards
         self.b.reshape(-1)[flat] += 1.0 - rewards
 

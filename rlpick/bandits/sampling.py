@@ -1,106 +1,263 @@
-"""Fast vectorised Beta sampling for Thompson sampling: Marsaglia-Tsang gammas in float32.
+"""Fast vectorised Beta sampling for Thompson sampling: Cheng's algorithm on float32 arrays.
 
-Thompson sampling draws one Beta(a, b) sample per seed and arm at every step, which is
-almost all of its time. ``Beta(a, b) = X / (X + Y)`` with ``X ~ Gamma(a)``, ``Y ~ Gamma(b)``;
-numpy draws each gamma in a scalar C loop. Here the gammas are drawn with Marsaglia and
-Tsang's method (2000) on whole arrays: normals from Box-Muller, the squeeze test first and
-the exact log test for the few the squeeze does not accept; the rare rejected draws (about
-5% at shape 1, under 0.5% from shape 5) are redrawn by numpy's own sampler, so every value
-has the Gamma distribution up to float32 resolution. Shapes must be >= 1 (a Beta
-prior with alpha, beta >= 1; the caller falls back to numpy otherwise).
+Thompson sampling draws one Beta(a, b) sample per seed and arm at every step and pulls the
+arm with the largest; that is almost all of its time. Drawing each sample as a ratio of two
+gammas costs two rejection samplers per value. Cheng's algorithm BA (1978) draws Beta(a, b)
+directly, by rejection from a log-logistic hat, with two uniforms u1, u2 per candidate:
 
-``d = a - 1/3`` and ``c = 1 / sqrt(9 d)`` are kept per element and updated only where a
-shape changes, since one arm per seed changes per step.
+    V = beta ln(u1 / (1 - u1)),   W = a e^V,
+    accept if  alpha ln(alpha / (b + W)) + gamma V - ln 4 >= ln(u1^2 u2),
+    and then X = W / (b + W),
+
+where alpha = a + b, beta = sqrt((alpha - 2) / (2ab - alpha)) for min(a, b) > 1 (1 when
+min(a, b) = 1, where this formula gives 1 too or 0/0) and gamma = a + 1/beta. It accepts
+68% to 100% of candidates (75% at Beta(1, 5), 88% for large shapes). As in Cheng's
+algorithm BB, ``a`` in these formulas is the smaller shape; for a > b the sample is
+b / (b + W), which keeps the cancellation in the test small when the shapes are large.
+
+Everything runs on whole float32 arrays, in a numerically stable form of the same test:
+with L = ln(u1 / (1 - u1)), V = beta L and y = (a / alpha) expm1(V), b + W = alpha (1 + y),
+so the test is ``gamma beta L - alpha log1p(y) >= ln(4 u1^2 u2)`` and X = (a / alpha + y) /
+(1 + y) (or (b / alpha) / (1 + y) for a > b). L and ln(4 u1^2 u2) do not depend on the
+shapes, so they are made in chunks of many steps' worth from the generator's raw 64-bit
+output: each 32-bit half-word gives a float32 uniform on a grid of 2^-23 (strictly inside
+(0, 1)), about half the cost of ``Generator.random(dtype=float32)``. What is left per
+candidate is eight array operations.
+
+Rejected candidates (10 to 25%) are drawn again, two candidates each and the first
+accepted kept, then four each for the few that rejected both, until none is left; so every
+value has the Beta distribution exactly, up to float32 resolution.
+
+The arm each seed pulls is the argmax of its samples. Arrays are laid out (arms, seeds), so
+that the max over arms is an elementwise maximum of rows (numpy's argmax along a short
+last axis costs a loop per seed).
+
+Shapes must be >= 1 (a Beta prior with alpha, beta >= 1; the caller falls back to numpy
+otherwise) and are held in float32, exact while they stay below 2^24. The per-element
+constants are recomputed only where a shape changed: one arm per seed per step.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-_TWO_PI = np.float32(2 * np.pi)
+_SHIFT = np.uint32(9)
+_ONE = np.float32(1.0)
+_FOUR = np.float32(4.0)
+#: most rounds of redraws before giving up (each round accepts >= 68% of candidates)
+_MAX_ROUNDS = 40
+
+
+class _Uniforms:
+    """Per candidate: L = ln(u1 / (1 - u1)) and q = ln(4 u1^2 u2), u1 and u2 uniform.
+
+    Made ``size`` at a time from the generator's raw output and handed out in slices.
+    Each 32-bit half-word gives 23 random mantissa bits of a float32 in [s, 2s) (s = 1 for
+    u1, 4 for 4 u2); subtracting s (1 - 2^-24) leaves (k + 1/2) s 2^-23, k = 0 .. 2^23 - 1,
+    exactly: uniform on a grid, strictly inside (0, s).
+    """
+
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self.rng: np.random.Generator | None = None
+        self.logit = np.empty(0, dtype=np.float32)
+        self.log_u = np.empty(0, dtype=np.float32)
+        self.pos = 0
+
+    def take(self, rng: np.random.Generator, count: int) -> tuple[np.ndarray, np.ndarray]:
+        if rng is not self.rng or self.pos + count > self.logit.size:
+            self._refill(rng, max(self.size, count))
+        end = self.pos + count
+        taken = self.logit[self.pos : end], self.log_u[self.pos : end]
+        self.pos = end
+        return taken
+
+    def _refill(self, rng: np.random.Generator, size: int) -> None:
+        half = rng.bit_generator.random_raw(size).view(np.uint32)
+        np.right_shift(half, _SHIFT, out=half)
+        u = half.view(np.float32)
+        u1, u2 = u[:size], u[size:]
+        np.bitwise_or(half[:size], _ONE.view(np.uint32), out=half[:size])
+        np.bitwise_or(half[size:], _FOUR.view(np.uint32), out=half[size:])
+        u1 -= np.float32(1.0 - 2.0**-24)
+        u2 -= np.float32(4.0 * (1.0 - 2.0**-24))  # now 4 u2
+        if self.logit.size != size:
+            self.logit = np.empty(size, dtype=np.float32)
+        logit = self.logit
+        np.subtract(1.0, u1, out=logit)
+        np.divide(u1, logit, out=logit)
+        np.log(logit, out=logit)
+        u2 *= u1
+        u2 *= u1
+        np.log(u2, out=u2)
+        self.log_u = u2
+        self.rng = rng
+        self.pos = 0
+
+
+def _test(
+    logit: np.ndarray,
+    log_u: np.ndarray,
+    beta: np.ndarray,
+    gamma_beta: np.ndarray,
+    c: np.ndarray,
+    alpha: np.ndarray,
+    y: np.ndarray,
+    tmp: np.ndarray,
+    rejected: np.ndarray,
+) -> None:
+    """Cheng's test on one candidate per element: writes y and whether it is rejected.
+
+    Overwrites ``logit``. The constants broadcast against the rest.
+    """
+    np.multiply(logit, beta, out=y)  # V
+    np.expm1(y, out=y)
+    y *= c  # y = (a / alpha) (e^V - 1)
+    np.log1p(y, out=tmp)
+    tmp *= alpha
+    logit *= gamma_beta  # gamma V
+    logit -= tmp
+    np.less(logit, log_u, out=rejected)
 
 
 class BetaSampler:
-    """Holds shapes (a, b) of shape (seeds, arms) and draws Beta(a, b) arrays."""
+    """Shapes (a, b), given as arrays of shape (seeds, arms); draws Beta(a, b) samples and
+    the arm with the largest sample for every seed."""
 
     def __init__(self, a: np.ndarray, b: np.ndarray) -> None:
+        if a.ndim != 2 or a.shape != b.shape:
+            raise ValueError("BetaSampler needs shapes of shape (seeds, arms)")
         if a.min() < 1 or b.min() < 1:
             raise ValueError("BetaSampler needs shapes >= 1")
-        self.shape = a.shape
-        self.n = a.size
-        self.ab = np.stack([a, b]).astype(np.float32)
-        self.d = np.empty_like(self.ab)
-        self.c = np.empty_like(self.ab)
-        self._refresh(slice(None))
-        size = 2 * self.n
-        self._z = np.empty(size + (size & 1), dtype=np.float32)
-        self._v = np.empty(size, dtype=np.float32)
-        self._w = np.empty(size, dtype=np.float32)
-        self._u = np.empty(size, dtype=np.float32)
-        self._ok = np.empty(size, dtype=bool)
+        self.seeds, self.arms = a.shape
+        self.n = n = a.size
+        self._ab = np.array([a.T, b.T], dtype=np.float32, order="C")  # (2, arms, seeds)
+        self._a = self._ab[0].reshape(-1)
+        self._b = self._ab[1].reshape(-1)
+        self._seed = np.arange(self.seeds)
+        # Cheng's constants per element, for the smaller shape lo: beta, gamma beta, c = lo
+        # / alpha and alpha; and X = (n0 + k y) / (1 + y) with n0 = a / alpha, k = (a <= b).
+        # One flat array each: 1-d fancy indexing is the fast kind.
+        self.beta, self.gamma_beta, self.c, self.alpha, self.n0, self.k = (
+            np.empty(n, dtype=np.float32) for _ in range(6)
+        )
+        self._refresh(np.arange(n), first=True)
+        # the first candidates of every step, then the redraws (about 0.3 n a step): chunks
+        # of random_raw below 128 KiB, which malloc serves without fresh pages
+        self._uniforms = _Uniforms(n)
+        self._spares = _Uniforms(max(n // 10, 15_000))
+        self._y = np.empty(n, dtype=np.float32)
+        self._tmp = np.empty(n, dtype=np.float32)
+        self._rejected = np.empty(n, dtype=bool)
+        self._x = np.empty((self.arms, self.seeds), dtype=np.float32)
+        self._redraw_y = np.empty(4 * n, dtype=np.float32)
+        self._redraw_tmp = np.empty(4 * n, dtype=np.float32)
+        self._redraw_rejected = np.empty(4 * n, dtype=bool)
+        # argmax over arms: the max of each column, then the lowest arm that attains it
+        index = np.int8 if self.arms < 128 else np.int32
+        self._reverse = np.arange(self.arms - 1, -1, -1, dtype=index)[:, None]
+        self._best = np.empty(self.seeds, dtype=np.float32)
+        self._is_best = np.empty((self.arms, self.seeds), dtype=bool)
+        self._ranks = np.empty((self.arms, self.seeds), dtype=index)
+        self._rank = np.empty(self.seeds, dtype=index)
 
-    def _refresh(self, where: slice | np.ndarray) -> None:
-        d = self.d.reshape(-1)
-        c = self.c.reshape(-1)
-        d[where] = self.ab.reshape(-1)[where] - np.float32(1.0 / 3.0)
-        c[where] = 1.0 / np.sqrt(9.0 * d[where])
+    @property
+    def shapes(self) -> tuple[np.ndarray, np.ndarray]:
+        """The current (a, b), each of shape (seeds, arms)."""
+        return self._ab[0].T, self._ab[1].T
 
-    def add(self, flat: np.ndarray, successes: np.ndarray) -> None:
-        """Count one Bernoulli reward (0 or 1) at each flat (seed, arm) index.
+    def _refresh(self, where: np.ndarray, first: bool = False) -> None:
+        a, b = self._a[where], self._b[where]
+        alpha = a + b
+        ratio = alpha - 2.0
+        denominator = a * b
+        denominator += denominator
+        denominator -= alpha  # 2ab - alpha = a (b - 1) + b (a - 1) > 0 unless a = b = 1
+        if first:  # only a prior can be Beta(1, 1), for which beta = 1
+            ratio[denominator == 0] = denominator[denominator == 0] = 1.0
+        ratio /= denominator
+        beta = np.sqrt(ratio, out=ratio)  # 1 where min(a, b) = 1
+        self.beta[where] = beta
+        lo = np.minimum(a, b)
+        beta *= lo
+        beta += 1.0  # gamma beta = lo beta + 1
+        self.gamma_beta[where] = beta
+        self.alpha[where] = alpha
+        self.c[where] = np.divide(lo, alpha, out=lo)
+        self.n0[where] = np.divide(a, alpha, out=alpha)
+        self.k[where] = np.less_equal(a, b, out=denominator)
+
+    def add(self, arms: np.ndarray, successes: np.ndarray) -> None:
+        """Count one Bernoulli reward (0 or 1) for the arm each seed pulled.
 
         A success raises ``a`` by one, a failure ``b``: one shape per seed changes.
         """
-        where = flat + self.n * (successes < 0.5)
-        self.ab.reshape(-1)[where] += 1.0
-        self._refresh(where)
-
-    def _normals(self, rng: np.random.Generator) -> np.ndarray:
-        """Box-Muller in float32: |z| <= 5.8 (the tails beyond carry 1e-8 of the mass, less
-        than float32's own resolution of 6e-8)."""
-        half = self._z.size // 2
-        radius = rng.random(half, dtype=np.float32)
-        np.subtract(1.0, radius, out=radius)  # (0, 1]
-        np.log(radius, out=radius)
-        radius *= -2.0
-        np.sqrt(radius, out=radius)
-        angle = rng.random(half, dtype=np.float32)
-        angle *= _TWO_PI
-        np.cos(angle, out=self._z[:half])
-        np.sin(angle, out=self._z[half:])
-        self._z[:half] *= radius
-        self._z[half:] *= radius
-        return self._z[: 2 * self.n]
+        flat = arms * self.seeds
+        flat += self._seed
+        self._ab.reshape(-1)[flat + self.n * (successes < 0.5)] += 1.0
+        self._refresh(flat)
 
     def sample(self, rng: np.random.Generator) -> np.ndarray:
-        """One Beta(a, b) draw per element, float32, shape (seeds, arms)."""
-        z = self._normals(rng)
-        v, w, u, ok = self._v, self._w, self._u, self._ok
-        d = self.d.reshape(-1)
-        np.multiply(self.c.reshape(-1), z, out=v)
-        v += 1.0
-        np.multiply(v, v, out=w)
-        w *= v  # w = v^3; the candidate gamma is d * w
-        rng.random(dtype=np.float32, out=u)
-        # Squeeze: accept if u < 1 - 0.0331 z^4. It never accepts v <= 0: that needs
-        # z <= -1/c = -3 sqrt(d) <= -2.45 (d >= 2/3), where 1 - 0.0331 z^4 < 0.
-        np.multiply(z, z, out=self._z[: 2 * self.n])
-        z2 = self._z[: 2 * self.n]
-        np.multiply(z2, z2, out=v)
-        v *= np.float32(-0.0331)
-        v += 1.0
-        np.less(u, v, out=ok)
-        rest = np.flatnonzero(~ok)
-        if rest.size:
-            # the exact test on the rest: ln u < z^2 / 2 + d (1 - w + ln w)
-            wr, ur, dr = w[rest], u[rest], d[rest]
-            with np.errstate(invalid="ignore", divide="ignore"):
-                keep = (wr > 0) & (np.log(ur) < 0.5 * z2[rest] + dr * (1.0 - wr + np.log(wr)))
-            redraw = rest[~keep]
-            if redraw.size:
-                shapes = self.ab.reshape(-1)[redraw]
-                w[redraw] = rng.standard_gamma(shapes).astype(np.float32) / d[redraw]
-        np.multiply(d, w, out=w)
-        x, y = w[: self.n], w[self.n :]
-        y += x
+        """One Beta(a, b) draw per element, float32, shape (seeds, arms) (a view)."""
+        x: np.ndarray = self._draw(rng).T
+        return x
+
+    def choose(self, rng: np.random.Generator) -> np.ndarray:
+        """Draw the samples; return the arm with the largest for every seed (the lowest
+        such arm on a tie, as ``argmax``), an int array of shape (seeds,)."""
+        return self._argmax(self._draw(rng))
+
+    def _argmax(self, x: np.ndarray) -> np.ndarray:
+        """``x.T.argmax(axis=1)`` for x of shape (arms, seeds), with row operations."""
+        best, is_best, ranks, rank = self._best, self._is_best, self._ranks, self._rank
+        np.maximum.reduce(x, axis=0, out=best)
+        np.equal(x, best, out=is_best)
+        np.multiply(is_best, self._reverse, out=ranks)  # arms - 1 - arm where x is largest
+        np.maximum.reduce(ranks, axis=0, out=rank)
+        arms: np.ndarray = np.subtract(self.arms - 1, rank, dtype=np.intp)
+        return arms
+
+    def _draw(self, rng: np.random.Generator) -> np.ndarray:
+        n, y, rejected = self.n, self._y, self._rejected
+        logit, log_u = self._uniforms.take(rng, n)
+        _test(logit, log_u, self.beta, self.gamma_beta, self.c, self.alpha, y, self._tmp, rejected)
+        rest = np.flatnonzero(rejected)
+        for _ in range(_MAX_ROUNDS):
+            if not rest.size:
+                break
+            # two candidates each at first, then four for the few that rejected both
+            rest = self._redraw(rng, rest, 2 if rest.size * 10 > n else 4)
+        else:
+            raise RuntimeError("Beta sampler: candidates keep being rejected")
+        x = self._x.reshape(-1)
+        np.multiply(self.k, y, out=x)
+        x += self.n0
+        y += 1.0
         x /= y
-        return x.reshape(self.shape)
+        return self._x
+
+    def _redraw(self, rng: np.random.Generator, rest: np.ndarray, r: int) -> np.ndarray:
+        """Draw y again at ``rest`` (elements whose candidate was rejected) from ``r``
+        candidates each, the first accepted one kept; return those that accepted none."""
+        m = rest.size
+        logit, log_u = self._spares.take(rng, r * m)
+        y = self._redraw_y[: r * m].reshape(r, m)
+        rejected = self._redraw_rejected[: r * m].reshape(r, m)
+        _test(
+            logit.reshape(r, m),
+            log_u.reshape(r, m),
+            self.beta[rest],
+            self.gamma_beta[rest],
+            self.c[rest],
+            self.alpha[rest],
+            y,
+            self._redraw_tmp[: r * m].reshape(r, m),
+            rejected,
+        )
+        chosen, still = y[0], rejected[0]  # still: every candidate so far rejected
+        for j in range(1, r):
+            np.copyto(chosen, y[j], where=still)
+            np.logical_and(still, rejected[j], out=still)
+        self._y[rest] = chosen
+        left: np.ndarray = rest[still]
+        return left
