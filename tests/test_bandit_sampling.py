@@ -65,8 +65,8 @@ def test_redrawn_candidates_follow_the_beta_distribution_too(a: float, b: float)
         rest = sampler._redraw(rng, rest, 2 if rounds == 0 else 4)
         rounds += 1
     assert rounds >= 2  # some rejected both candidates
-    y = sampler._y.astype(float)
-    x = (sampler.n0 + sampler.k * y) / (1 + y)
+    logit = sampler.sign * sampler._v.astype(float) + sampler.shift  # ln(X / (1 - X))
+    x = 1 / (1 + np.exp(-logit))
     _check_beta(x, a, b)
 
 
@@ -94,7 +94,7 @@ def test_choose_is_the_argmax_of_the_draws() -> None:
     rng = np.random.default_rng(0)
     sampler = BetaSampler(1 + rng.integers(0, 20, (500, 7)), 1 + rng.integers(0, 20, (500, 7)))
     arms = sampler.choose(rng)
-    assert np.array_equal(arms, sampler._x.T.argmax(axis=1))
+    assert np.array_equal(arms, sampler._x.T.argmax(axis=1))  # the logits of the draws
     ties = np.array([[0.5, 0.5, 0.2], [0.1, 0.9, 0.9], [0.3, 0.3, 0.3]], dtype=np.float32)
     tied = BetaSampler(np.ones((3, 3)), np.ones((3, 3)))
     assert tied._argmax(np.ascontiguousarray(ties.T)).tolist() == [0, 1, 0]
@@ -109,7 +109,7 @@ def test_updates_move_only_the_counted_shape() -> None:
     assert a.tolist() == [[3, 1], [1, 2], [2, 1]]
     assert b.tolist() == [[1, 1], [1, 2], [2, 1]]
     fresh = BetaSampler(a, b)  # the constants are those of the current shapes
-    for name in ("beta", "gamma_beta", "c", "alpha", "n0", "k"):
+    for name in ("beta", "gamma_beta", "c", "alpha", "sign", "shift"):
         assert np.array_equal(getattr(sampler, name), getattr(fresh, name)), name
     a, b = a.T.ravel().astype(float), b.T.ravel().astype(float)  # the sampler's order
     lo, alpha = np.minimum(a, b), a + b

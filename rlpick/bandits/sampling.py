@@ -17,12 +17,13 @@ b / (b + W), which keeps the cancellation in the test small when the shapes are 
 
 Everything runs on whole float32 arrays, in a numerically stable form of the same test:
 with L = ln(u1 / (1 - u1)), V = beta L and y = (a / alpha) expm1(V), b + W = alpha (1 + y),
-so the test is ``gamma beta L - alpha log1p(y) >= ln(4 u1^2 u2)`` and X = (a / alpha + y) /
-(1 + y) (or (b / alpha) / (1 + y) for a > b). L and ln(4 u1^2 u2) do not depend on the
-shapes, so they are made in chunks of many steps' worth from the generator's raw 64-bit
+so the test is ``gamma beta L - alpha log1p(y) >= ln(4 u1^2 u2)``. L and ln(4 u1^2 u2) do
+not depend on the shapes, so they are made in chunks from the generator's raw 64-bit
 output: each 32-bit half-word gives a float32 uniform on a grid of 2^-23 (strictly inside
 (0, 1)), about half the cost of ``Generator.random(dtype=float32)``. What is left per
-candidate is eight array operations.
+candidate is eight array operations. The sample is kept as its logit, ln(X / (1 - X)) =
+ln(W / b) = V + ln(a / b) (and -V + ln(b / a) with the shapes swapped back): two more
+operations, and it orders the samples as X does.
 
 Rejected candidates (10 to 25%) are drawn again, two candidates each and the first
 accepted kept, then four each for the few that rejected both, until none is left; so every
@@ -102,18 +103,18 @@ def _test(
     gamma_beta: np.ndarray,
     c: np.ndarray,
     alpha: np.ndarray,
-    y: np.ndarray,
+    v: np.ndarray,
     tmp: np.ndarray,
     rejected: np.ndarray,
 ) -> None:
-    """Cheng's test on one candidate per element: writes y and whether it is rejected.
+    """Cheng's test on one candidate per element: writes V and whether it is rejected.
 
     Overwrites ``logit``. The constants broadcast against the rest.
     """
-    np.multiply(logit, beta, out=y)  # V
-    np.expm1(y, out=y)
-    y *= c  # y = (a / alpha) (e^V - 1)
-    np.log1p(y, out=tmp)
+    np.multiply(logit, beta, out=v)
+    np.expm1(v, out=tmp)
+    tmp *= c  # y = (a / alpha) (e^V - 1)
+    np.log1p(tmp, out=tmp)
     tmp *= alpha
     logit *= gamma_beta  # gamma V
     logit -= tmp
@@ -136,9 +137,9 @@ class BetaSampler:
         self._b = self._ab[1].reshape(-1)
         self._seed = np.arange(self.seeds)
         # Cheng's constants per element, for the smaller shape lo: beta, gamma beta, c = lo
-        # / alpha and alpha; and X = (n0 + k y) / (1 + y) with n0 = a / alpha, k = (a <= b).
-        # One flat array each: 1-d fancy indexing is the fast kind.
-        self.beta, self.gamma_beta, self.c, self.alpha, self.n0, self.k = (
+        # / alpha and alpha; and ln(X / (1 - X)) = sign V + ln(a / b), sign = 1 for a <= b
+        # else -1. One flat array each: 1-d fancy indexing is the fast kind.
+        self.beta, self.gamma_beta, self.c, self.alpha, self.sign, self.shift = (
             np.empty(n, dtype=np.float32) for _ in range(6)
         )
         self._refresh(np.arange(n), first=True)
@@ -146,11 +147,11 @@ class BetaSampler:
         # of random_raw below 128 KiB, which malloc serves without fresh pages
         self._uniforms = _Uniforms(n)
         self._spares = _Uniforms(max(n // 10, 15_000))
-        self._y = np.empty(n, dtype=np.float32)
+        self._v = np.empty(n, dtype=np.float32)
         self._tmp = np.empty(n, dtype=np.float32)
         self._rejected = np.empty(n, dtype=bool)
         self._x = np.empty((self.arms, self.seeds), dtype=np.float32)
-        self._redraw_y = np.empty(4 * n, dtype=np.float32)
+        self._redraw_v = np.empty(4 * n, dtype=np.float32)
         self._redraw_tmp = np.empty(4 * n, dtype=np.float32)
         self._redraw_rejected = np.empty(4 * n, dtype=bool)
         # argmax over arms: the max of each column, then the lowest arm that attains it
@@ -184,8 +185,11 @@ class BetaSampler:
         self.gamma_beta[where] = beta
         self.alpha[where] = alpha
         self.c[where] = np.divide(lo, alpha, out=lo)
-        self.n0[where] = np.divide(a, alpha, out=alpha)
-        self.k[where] = np.less_equal(a, b, out=denominator)
+        sign = np.less_equal(a, b, out=denominator)
+        sign += sign
+        sign -= 1.0
+        self.sign[where] = sign
+        self.shift[where] = np.log(np.divide(a, b, out=alpha), out=alpha)
 
     def add(self, arms: np.ndarray, successes: np.ndarray) -> None:
         """Count one Bernoulli reward (0 or 1) for the arm each seed pulled.
@@ -198,13 +202,14 @@ class BetaSampler:
         self._refresh(flat)
 
     def sample(self, rng: np.random.Generator) -> np.ndarray:
-        """One Beta(a, b) draw per element, float32, shape (seeds, arms) (a view)."""
-        x: np.ndarray = self._draw(rng).T
+        """One Beta(a, b) draw per element, float32, shape (seeds, arms)."""
+        x: np.ndarray = 1.0 / (1.0 + np.exp(-self._draw(rng).T))
         return x
 
     def choose(self, rng: np.random.Generator) -> np.ndarray:
         """Draw the samples; return the arm with the largest for every seed (the lowest
-        such arm on a tie, as ``argmax``), an int array of shape (seeds,)."""
+        such arm on a tie, as ``argmax``), an int array of shape (seeds,). The samples are
+        compared as logits, which order them the same way."""
         return self._argmax(self._draw(rng))
 
     def _argmax(self, x: np.ndarray) -> np.ndarray:
@@ -218,10 +223,11 @@ class BetaSampler:
         return arms
 
     def _draw(self, rng: np.random.Generator) -> np.ndarray:
-        n, y, rejected = self.n, self._y, self._rejected
+        """ln(X / (1 - X)) for one Beta(a, b) draw X per element, shape (arms, seeds)."""
+        n, v, rejected = self.n, self._v, self._rejected
         logit, log_u = self._uniforms.take(rng, n)
-        _test(logit, log_u, self.beta, self.gamma_beta, self.c, self.alpha, y, self._tmp, rejected)
-        rest = np.flatnonzero(rejected)
+        _test(logit, log_u, self.beta, self.gamma_beta, self.c, self.alpha, v, self._tmp, rejected)
+        rest = rejected.nonzero()[0]
         for _ in range(_MAX_ROUNDS):
             if not rest.size:
                 break
@@ -230,18 +236,16 @@ class BetaSampler:
         else:
             raise RuntimeError("Beta sampler: candidates keep being rejected")
         x = self._x.reshape(-1)
-        np.multiply(self.k, y, out=x)
-        x += self.n0
-        y += 1.0
-        x /= y
+        np.multiply(self.sign, v, out=x)
+        x += self.shift
         return self._x
 
     def _redraw(self, rng: np.random.Generator, rest: np.ndarray, r: int) -> np.ndarray:
-        """Draw y again at ``rest`` (elements whose candidate was rejected) from ``r``
+        """Draw V again at ``rest`` (elements whose candidate was rejected) from ``r``
         candidates each, the first accepted one kept; return those that accepted none."""
         m = rest.size
         logit, log_u = self._spares.take(rng, r * m)
-        y = self._redraw_y[: r * m].reshape(r, m)
+        v = self._redraw_v[: r * m].reshape(r, m)
         rejected = self._redraw_rejected[: r * m].reshape(r, m)
         _test(
             logit.reshape(r, m),
@@ -250,14 +254,14 @@ class BetaSampler:
             self.gamma_beta[rest],
             self.c[rest],
             self.alpha[rest],
-            y,
+            v,
             self._redraw_tmp[: r * m].reshape(r, m),
             rejected,
         )
-        chosen, still = y[0], rejected[0]  # still: every candidate so far rejected
+        chosen, still = v[0], rejected[0]  # still: every candidate so far rejected
         for j in range(1, r):
-            np.copyto(chosen, y[j], where=still)
+            np.copyto(chosen, v[j], where=still)
             np.logical_and(still, rejected[j], out=still)
-        self._y[rest] = chosen
+        self._v[rest] = chosen
         left: np.ndarray = rest[still]
         return left
