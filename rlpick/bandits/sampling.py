@@ -151,9 +151,10 @@ class BetaSampler:
         self._tmp = np.empty(n, dtype=np.float32)
         self._rejected = np.empty(n, dtype=bool)
         self._x = np.empty((self.arms, self.seeds), dtype=np.float32)
-        self._redraw_v = np.empty(4 * n, dtype=np.float32)
-        self._redraw_tmp = np.empty(4 * n, dtype=np.float32)
-        self._redraw_rejected = np.empty(4 * n, dtype=bool)
+        # a redraw round tests 2 candidates each, or 4 once fewer than n / 10 are left
+        self._redraw_v = np.empty(2 * n, dtype=np.float32)
+        self._redraw_tmp = np.empty(2 * n, dtype=np.float32)
+        self._redraw_rejected = np.empty(2 * n, dtype=bool)
         # argmax over arms: the max of each column, then the lowest arm that attains it
         index = np.int8 if self.arms < 128 else np.int32
         self._reverse = np.arange(self.arms - 1, -1, -1, dtype=index)[:, None]
