@@ -53,16 +53,20 @@ def test_the_check_would_catch_a_slightly_wrong_sampler(a: float, b: float) -> N
     assert stats.kstest(x.ravel(), stats.beta(a * 1.03, b).cdf).pvalue < 1e-3
 
 
+@pytest.mark.parametrize("later", [4, 8])
 @pytest.mark.parametrize(("a", "b"), [(1, 5), (2, 3), (1, 50_000), (9.0e4, 5.0e3)])
-def test_redrawn_candidates_follow_the_beta_distribution_too(a: float, b: float) -> None:
-    # Every element through the redraw path (two candidates, then four) alone.
+def test_redrawn_candidates_follow_the_beta_distribution_too(
+    a: float, b: float, later: int
+) -> None:
+    # Every element through the redraw path (two candidates, then several: the first
+    # accepted picked by a loop for two, by argmin for more) alone.
     n = 100_000
     sampler = BetaSampler(np.full((n, 1), a), np.full((n, 1), b))
     rng = np.random.default_rng(4)
     rest = np.arange(n)
     rounds = 0
     while rest.size:
-        rest = sampler._redraw(rng, rest, 2 if rounds == 0 else 4)
+        rest = sampler._redraw(rng, rest, 2 if rounds == 0 else later)
         rounds += 1
     assert rounds >= 2  # some rejected both candidates
     logit = sampler.sign * sampler._v.astype(float) + sampler.shift  # ln(X / (1 - X))
@@ -88,6 +92,21 @@ def test_same_generator_state_same_draws() -> None:
         assert np.array_equal(
             one.sample(np.random.default_rng(9)), two.sample(np.random.default_rng(9))
         )
+
+
+def test_uniforms_are_seeded_from_the_callers_generator() -> None:
+    # the raw bits come from SFC64 seeded from the caller's generator: same state, same
+    # uniforms; another state, others; a new caller generator reseeds
+    def draw(seed: int) -> tuple[np.ndarray, np.ndarray]:
+        return _Uniforms(1000).take(np.random.default_rng(seed), 1000)
+
+    one, two = draw(5), draw(5)
+    assert all(np.array_equal(x, y) for x, y in zip(one, two, strict=True))
+    assert not np.array_equal(one[0], draw(6)[0])
+    uniforms = _Uniforms(1000)
+    first = uniforms.take(np.random.default_rng(5), 500)[0].copy()
+    again = uniforms.take(np.random.default_rng(5), 500)[0]
+    assert np.array_equal(first, again)
 
 
 def test_choose_is_the_argmax_of_the_draws() -> None:

@@ -26,8 +26,15 @@ ln(W / b) = V + ln(a / b) (and -V + ln(b / a) with the shapes swapped back): two
 operations, and it orders the samples as X does.
 
 Rejected candidates (10 to 25%) are drawn again, two candidates each and the first
-accepted kept, then four each for the few that rejected both, until none is left; so every
-value has the Beta distribution exactly, up to float32 resolution.
+accepted kept, then eight each for the few (about 1% of elements) that rejected all three,
+until none is left (a third redraw round is rare); so every value has the Beta
+distribution exactly, up to float32 resolution: each candidate is independent of the
+earlier ones, and the value kept is the first accepted one in the order drawn.
+
+The uniforms come from an SFC64 generator seeded from the caller's generator (four 63-bit
+words from it, through numpy's SeedSequence) the first time the caller's generator is seen:
+its raw words cost about 20% less than PCG64's here, and the same caller state still gives
+the same draws.
 
 The arm each seed pulls is the argmax of its samples. Arrays are laid out (arms, seeds), so
 that the max over arms is an elementwise maximum of rows (numpy's argmax along a short
@@ -61,6 +68,7 @@ class _Uniforms:
     def __init__(self, size: int) -> None:
         self.size = size
         self.rng: np.random.Generator | None = None
+        self.bits: np.random.SFC64 | None = None
         self.logit = np.empty(0, dtype=np.float32)
         self.log_u = np.empty(0, dtype=np.float32)
         self.pos = 0
@@ -74,7 +82,11 @@ class _Uniforms:
         return taken
 
     def _refill(self, rng: np.random.Generator, size: int) -> None:
-        half = rng.bit_generator.random_raw(size).view(np.uint32)
+        if rng is not self.rng or self.bits is None:
+            # SFC64 gives a raw word in about half the time of PCG64; it is seeded from
+            # the caller's generator, so the same generator state gives the same draws.
+            self.bits = np.random.SFC64(rng.integers(0, 2**63, size=4))
+        half = self.bits.random_raw(size).view(np.uint32)
         np.right_shift(half, _SHIFT, out=half)
         u = half.view(np.float32)
         u1, u2 = u[:size], u[size:]
@@ -151,7 +163,7 @@ class BetaSampler:
         self._tmp = np.empty(n, dtype=np.float32)
         self._rejected = np.empty(n, dtype=bool)
         self._x = np.empty((self.arms, self.seeds), dtype=np.float32)
-        # a redraw round tests 2 candidates each, or 4 once fewer than n / 10 are left
+        # a redraw round tests 2 candidates each, or 8 once fewer than n / 10 are left
         self._redraw_v = np.empty(2 * n, dtype=np.float32)
         self._redraw_tmp = np.empty(2 * n, dtype=np.float32)
         self._redraw_rejected = np.empty(2 * n, dtype=bool)
@@ -232,8 +244,8 @@ class BetaSampler:
         for _ in range(_MAX_ROUNDS):
             if not rest.size:
                 break
-            # two candidates each at first, then four for the few that rejected both
-            rest = self._redraw(rng, rest, 2 if rest.size * 10 > n else 4)
+            # two candidates each at first, then eight for the few that rejected three
+            rest = self._redraw(rng, rest, 2 if rest.size * 10 > n else 8)
         else:
             raise RuntimeError("Beta sampler: candidates keep being rejected")
         x = self._x.reshape(-1)
@@ -259,10 +271,16 @@ class BetaSampler:
             self._redraw_tmp[: r * m].reshape(r, m),
             rejected,
         )
-        chosen, still = v[0], rejected[0]  # still: every candidate so far rejected
-        for j in range(1, r):
-            np.copyto(chosen, v[j], where=still)
-            np.logical_and(still, rejected[j], out=still)
+        if r <= 2:
+            chosen, still = v[0], rejected[0]  # still: every candidate so far rejected
+            for j in range(1, r):
+                np.copyto(chosen, v[j], where=still)
+                np.logical_and(still, rejected[j], out=still)
+        else:  # the first accepted candidate of each (the first one if none was)
+            pick = rejected.argmin(axis=0)
+            pick *= m
+            pick += np.arange(m)
+            chosen, still = v.reshape(-1)[pick], rejected.reshape(-1)[pick]
         self._v[rest] = chosen
         left: np.ndarray = rest[still]
         return left
