@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from scipy import stats
@@ -53,20 +55,16 @@ def test_the_check_would_catch_a_slightly_wrong_sampler(a: float, b: float) -> N
     assert stats.kstest(x.ravel(), stats.beta(a * 1.03, b).cdf).pvalue < 1e-3
 
 
-@pytest.mark.parametrize("later", [4, 8])
 @pytest.mark.parametrize(("a", "b"), [(1, 5), (2, 3), (1, 50_000), (9.0e4, 5.0e3)])
-def test_redrawn_candidates_follow_the_beta_distribution_too(
-    a: float, b: float, later: int
-) -> None:
-    # Every element through the redraw path (two candidates, then several: the first
-    # accepted picked by a loop for two, by argmin for more) alone.
+def test_redrawn_candidates_follow_the_beta_distribution_too(a: float, b: float) -> None:
+    # Every element through the redraw path (two candidates, then four) alone.
     n = 100_000
     sampler = BetaSampler(np.full((n, 1), a), np.full((n, 1), b))
     rng = np.random.default_rng(4)
     rest = np.arange(n)
     rounds = 0
     while rest.size:
-        rest = sampler._redraw(rng, rest, 2 if rounds == 0 else later)
+        rest = sampler._redraw(rng, rest, 2 if rounds == 0 else 4)
         rounds += 1
     assert rounds >= 2  # some rejected both candidates
     logit = sampler.sign * sampler._v.astype(float) + sampler.shift  # ln(X / (1 - X))
@@ -107,6 +105,38 @@ def test_uniforms_are_seeded_from_the_callers_generator() -> None:
     first = uniforms.take(np.random.default_rng(5), 500)[0].copy()
     again = uniforms.take(np.random.default_rng(5), 500)[0]
     assert np.array_equal(first, again)
+
+
+def test_steps_drawn_from_one_chunk_of_uniforms_are_independent_draws() -> None:
+    # the first candidates of several steps come from one chunk of uniforms: every step's
+    # draws follow the Beta distribution and are uncorrelated with the previous step's
+    n, a, b = 10_000, 3.0, 7.0
+    sampler = BetaSampler(np.full((n, 1), a), np.full((n, 1), b))
+    assert sampler._uniforms.size == 4 * n  # four steps a chunk
+    rng = np.random.default_rng(8)
+    steps = [sampler.sample(rng).ravel().astype(float) for _ in range(8)]
+    for x in steps:
+        assert stats.kstest(x, stats.beta(a, b).cdf).pvalue > 1e-3
+    _check_beta(np.concatenate(steps), a, b)
+    for x, y in itertools.pairwise(steps):
+        assert stats.pearsonr(x, y).pvalue > 1e-3
+        assert not np.array_equal(x, y)
+
+
+def test_same_seed_same_arms_over_many_steps() -> None:
+    # chunked uniforms and redraws: a run is a function of the generator's seed
+    def arms(seed: int) -> list[list[int]]:
+        rng = np.random.default_rng(seed)
+        sampler = BetaSampler(np.ones((300, 5)), np.ones((300, 5)))
+        chosen = []
+        for _ in range(60):  # past the first chunk of uniforms (26 steps)
+            pulled = sampler.choose(rng)
+            sampler.add(pulled, (rng.random(300) < 0.3 + 0.1 * pulled).astype(float))
+            chosen.append(pulled.tolist())
+        return chosen
+
+    assert arms(3) == arms(3)
+    assert arms(3) != arms(4)
 
 
 def test_choose_is_the_argmax_of_the_draws() -> None:

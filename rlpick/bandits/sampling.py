@@ -26,15 +26,13 @@ ln(W / b) = V + ln(a / b) (and -V + ln(b / a) with the shapes swapped back): two
 operations, and it orders the samples as X does.
 
 Rejected candidates (10 to 25%) are drawn again, two candidates each and the first
-accepted kept, then eight each for the few (about 1% of elements) that rejected all three,
-until none is left (a third redraw round is rare); so every value has the Beta
-distribution exactly, up to float32 resolution: each candidate is independent of the
-earlier ones, and the value kept is the first accepted one in the order drawn.
+accepted kept, then four each for the few that rejected both, until none is left; so every
+value has the Beta distribution exactly, up to float32 resolution.
 
 The uniforms come from an SFC64 generator seeded from the caller's generator (four 63-bit
 words from it, through numpy's SeedSequence) the first time the caller's generator is seen:
-its raw words cost about 20% less than PCG64's here, and the same caller state still gives
-the same draws.
+its raw words cost about 20% less than PCG64's here (2.0 against 2.4 ns a word), and the
+same caller state still gives the same draws.
 
 The arm each seed pulls is the argmax of its samples. Arrays are laid out (arms, seeds), so
 that the max over arms is an elementwise maximum of rows (numpy's argmax along a short
@@ -52,6 +50,8 @@ import numpy as np
 _SHIFT = np.uint32(9)
 _ONE = np.float32(1.0)
 _FOUR = np.float32(4.0)
+#: candidates made at a time (at least one step's worth)
+_CHUNK = 40_000
 #: most rounds of redraws before giving up (each round accepts >= 68% of candidates)
 _MAX_ROUNDS = 40
 
@@ -83,7 +83,7 @@ class _Uniforms:
 
     def _refill(self, rng: np.random.Generator, size: int) -> None:
         if rng is not self.rng or self.bits is None:
-            # SFC64 gives a raw word in about half the time of PCG64; it is seeded from
+            # SFC64 gives a raw word in about 20% less time than PCG64; it is seeded from
             # the caller's generator, so the same generator state gives the same draws.
             self.bits = np.random.SFC64(rng.integers(0, 2**63, size=4))
         half = self.bits.random_raw(size).view(np.uint32)
@@ -155,15 +155,16 @@ class BetaSampler:
             np.empty(n, dtype=np.float32) for _ in range(6)
         )
         self._refresh(np.arange(n), first=True)
-        # the first candidates of every step, then the redraws (about 0.3 n a step): chunks
-        # of random_raw below 128 KiB, which malloc serves without fresh pages
-        self._uniforms = _Uniforms(n)
-        self._spares = _Uniforms(max(n // 10, 15_000))
+        # the first candidates of every step (several steps' worth at a time: a candidate
+        # costs about 5.5 ns in chunks of 10,000 and 4.5 ns in chunks of 40,000), then the
+        # redraws (about 0.3 n a step)
+        self._uniforms = _Uniforms(n * max(1, _CHUNK // n))
+        self._spares = _Uniforms(max(n // 10, _CHUNK))
         self._v = np.empty(n, dtype=np.float32)
         self._tmp = np.empty(n, dtype=np.float32)
         self._rejected = np.empty(n, dtype=bool)
         self._x = np.empty((self.arms, self.seeds), dtype=np.float32)
-        # a redraw round tests 2 candidates each, or 8 once fewer than n / 10 are left
+        # a redraw round tests 2 candidates each, or 4 once fewer than n / 10 are left
         self._redraw_v = np.empty(2 * n, dtype=np.float32)
         self._redraw_tmp = np.empty(2 * n, dtype=np.float32)
         self._redraw_rejected = np.empty(2 * n, dtype=bool)
@@ -244,8 +245,8 @@ class BetaSampler:
         for _ in range(_MAX_ROUNDS):
             if not rest.size:
                 break
-            # two candidates each at first, then eight for the few that rejected three
-            rest = self._redraw(rng, rest, 2 if rest.size * 10 > n else 8)
+            # two candidates each at first, then four for the few that rejected both
+            rest = self._redraw(rng, rest, 2 if rest.size * 10 > n else 4)
         else:
             raise RuntimeError("Beta sampler: candidates keep being rejected")
         x = self._x.reshape(-1)
@@ -271,16 +272,10 @@ class BetaSampler:
             self._redraw_tmp[: r * m].reshape(r, m),
             rejected,
         )
-        if r <= 2:
-            chosen, still = v[0], rejected[0]  # still: every candidate so far rejected
-            for j in range(1, r):
-                np.copyto(chosen, v[j], where=still)
-                np.logical_and(still, rejected[j], out=still)
-        else:  # the first accepted candidate of each (the first one if none was)
-            pick = rejected.argmin(axis=0)
-            pick *= m
-            pick += np.arange(m)
-            chosen, still = v.reshape(-1)[pick], rejected.reshape(-1)[pick]
+        chosen, still = v[0], rejected[0]  # still: every candidate so far rejected
+        for j in range(1, r):
+            np.copyto(chosen, v[j], where=still)
+            np.logical_and(still, rejected[j], out=still)
         self._v[rest] = chosen
         left: np.ndarray = rest[still]
         return left
