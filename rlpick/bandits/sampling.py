@@ -18,9 +18,11 @@ b / (b + W), which keeps the cancellation in the test small when the shapes are 
 Everything runs on whole float32 arrays, in a numerically stable form of the same test:
 with L = ln(u1 / (1 - u1)), V = beta L and y = (a / alpha) expm1(V), b + W = alpha (1 + y),
 so the test is ``gamma beta L - alpha log1p(y) >= ln(4 u1^2 u2)``. L and ln(4 u1^2 u2) do
-not depend on the shapes, so they are made in chunks from the generator's raw 64-bit
-output: each 32-bit half-word gives a float32 uniform on a grid of 2^-23 (strictly inside
-(0, 1)), about half the cost of ``Generator.random(dtype=float32)``. What is left per
+not depend on the shapes, so they are made in chunks of 40,000 candidates (the first
+candidates of several steps at once: they are independent of each other and of the
+shapes, so making them early changes no distribution) from raw 64-bit words: each 32-bit
+half-word gives a float32 uniform on a grid of 2^-23 (strictly inside (0, 1)), about half
+the cost of ``Generator.random(dtype=float32)``. What is left per
 candidate is eight array operations. The sample is kept as its logit, ln(X / (1 - X)) =
 ln(W / b) = V + ln(a / b) (and -V + ln(b / a) with the shapes swapped back): two more
 operations, and it orders the samples as X does.
