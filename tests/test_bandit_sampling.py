@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from scipy import stats
@@ -88,6 +90,53 @@ def test_same_generator_state_same_draws() -> None:
         assert np.array_equal(
             one.sample(np.random.default_rng(9)), two.sample(np.random.default_rng(9))
         )
+
+
+def test_uniforms_are_seeded_from_the_callers_generator() -> None:
+    # the raw bits come from SFC64 seeded from the caller's generator: same state, same
+    # uniforms; another state, others; a new caller generator reseeds
+    def draw(seed: int) -> tuple[np.ndarray, np.ndarray]:
+        return _Uniforms(1000).take(np.random.default_rng(seed), 1000)
+
+    one, two = draw(5), draw(5)
+    assert all(np.array_equal(x, y) for x, y in zip(one, two, strict=True))
+    assert not np.array_equal(one[0], draw(6)[0])
+    uniforms = _Uniforms(1000)
+    first = uniforms.take(np.random.default_rng(5), 500)[0].copy()
+    again = uniforms.take(np.random.default_rng(5), 500)[0]
+    assert np.array_equal(first, again)
+
+
+def test_steps_drawn_from_one_chunk_of_uniforms_are_independent_draws() -> None:
+    # the first candidates of several steps come from one chunk of uniforms: every step's
+    # draws follow the Beta distribution and are uncorrelated with the previous step's
+    n, a, b = 10_000, 3.0, 7.0
+    sampler = BetaSampler(np.full((n, 1), a), np.full((n, 1), b))
+    assert sampler._uniforms.size == 4 * n  # four steps a chunk
+    rng = np.random.default_rng(8)
+    steps = [sampler.sample(rng).ravel().astype(float) for _ in range(8)]
+    for x in steps:
+        assert stats.kstest(x, stats.beta(a, b).cdf).pvalue > 1e-3
+    _check_beta(np.concatenate(steps), a, b)
+    for x, y in itertools.pairwise(steps):
+        assert stats.pearsonr(x, y).pvalue > 1e-3
+        assert not np.array_equal(x, y)
+
+
+def test_same_seed_same_arms_over_many_steps() -> None:
+    # chunked uniforms and redraws: a run is a function of the generator's seed
+    def arms(seed: int) -> list[list[int]]:
+        rng = np.random.default_rng(seed)
+        sampler = BetaSampler(np.ones((300, 5)), np.ones((300, 5)))
+        chosen = []
+        for _ in range(60):  # past the first chunk of uniforms (26 steps)
+            pulled = sampler.choose(rng)
+            sampler.add(pulled, (rng.random(300) < 0.3 + 0.1 * pulled).astype(float))
+            chosen.append(pulled.tolist())
+        return chosen
+
+    assert arms(3) == arms(3)
+    assert arms(3) != arms(4)
 
 
 def test_choose_is_the_argmax_of_the_draws() -> None:

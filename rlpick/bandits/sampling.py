@@ -18,9 +18,11 @@ b / (b + W), which keeps the cancellation in the test small when the shapes are 
 Everything runs on whole float32 arrays, in a numerically stable form of the same test:
 with L = ln(u1 / (1 - u1)), V = beta L and y = (a / alpha) expm1(V), b + W = alpha (1 + y),
 so the test is ``gamma beta L - alpha log1p(y) >= ln(4 u1^2 u2)``. L and ln(4 u1^2 u2) do
-not depend on the shapes, so they are made in chunks from the generator's raw 64-bit
-output: each 32-bit half-word gives a float32 uniform on a grid of 2^-23 (strictly inside
-(0, 1)), about half the cost of ``Generator.random(dtype=float32)``. What is left per
+not depend on the shapes, so they are made in chunks of 40,000 candidates (the first
+candidates of several steps at once: they are independent of each other and of the
+shapes, so making them early changes no distribution) from raw 64-bit words: each 32-bit
+half-word gives a float32 uniform on a grid of 2^-23 (strictly inside (0, 1)), about half
+the cost of ``Generator.random(dtype=float32)``. What is left per
 candidate is eight array operations. The sample is kept as its logit, ln(X / (1 - X)) =
 ln(W / b) = V + ln(a / b) (and -V + ln(b / a) with the shapes swapped back): two more
 operations, and it orders the samples as X does.
@@ -28,6 +30,11 @@ operations, and it orders the samples as X does.
 Rejected candidates (10 to 25%) are drawn again, two candidates each and the first
 accepted kept, then four each for the few that rejected both, until none is left; so every
 value has the Beta distribution exactly, up to float32 resolution.
+
+The uniforms come from an SFC64 generator seeded from the caller's generator (four 63-bit
+words from it, through numpy's SeedSequence) the first time the caller's generator is seen:
+its raw words cost about 20% less than PCG64's here (2.0 against 2.4 ns a word), and the
+same caller state still gives the same draws.
 
 The arm each seed pulls is the argmax of its samples. Arrays are laid out (arms, seeds), so
 that the max over arms is an elementwise maximum of rows (numpy's argmax along a short
@@ -45,6 +52,8 @@ import numpy as np
 _SHIFT = np.uint32(9)
 _ONE = np.float32(1.0)
 _FOUR = np.float32(4.0)
+#: candidates made at a time (at least one step's worth)
+_CHUNK = 40_000
 #: most rounds of redraws before giving up (each round accepts >= 68% of candidates)
 _MAX_ROUNDS = 40
 
@@ -61,6 +70,7 @@ class _Uniforms:
     def __init__(self, size: int) -> None:
         self.size = size
         self.rng: np.random.Generator | None = None
+        self.bits: np.random.SFC64 | None = None
         self.logit = np.empty(0, dtype=np.float32)
         self.log_u = np.empty(0, dtype=np.float32)
         self.pos = 0
@@ -74,7 +84,11 @@ class _Uniforms:
         return taken
 
     def _refill(self, rng: np.random.Generator, size: int) -> None:
-        half = rng.bit_generator.random_raw(size).view(np.uint32)
+        if rng is not self.rng or self.bits is None:
+            # SFC64 gives a raw word in about 20% less time than PCG64; it is seeded from
+            # the caller's generator, so the same generator state gives the same draws.
+            self.bits = np.random.SFC64(rng.integers(0, 2**63, size=4))
+        half = self.bits.random_raw(size).view(np.uint32)
         np.right_shift(half, _SHIFT, out=half)
         u = half.view(np.float32)
         u1, u2 = u[:size], u[size:]
@@ -143,10 +157,11 @@ class BetaSampler:
             np.empty(n, dtype=np.float32) for _ in range(6)
         )
         self._refresh(np.arange(n), first=True)
-        # the first candidates of every step, then the redraws (about 0.3 n a step): chunks
-        # of random_raw below 128 KiB, which malloc serves without fresh pages
-        self._uniforms = _Uniforms(n)
-        self._spares = _Uniforms(max(n // 10, 15_000))
+        # the first candidates of every step (several steps' worth at a time: a candidate
+        # costs about 5.5 ns in chunks of 10,000 and 4.5 ns in chunks of 40,000), then the
+        # redraws (about 0.3 n a step)
+        self._uniforms = _Uniforms(n * max(1, _CHUNK // n))
+        self._spares = _Uniforms(max(n // 10, _CHUNK))
         self._v = np.empty(n, dtype=np.float32)
         self._tmp = np.empty(n, dtype=np.float32)
         self._rejected = np.empty(n, dtype=bool)
