@@ -339,10 +339,11 @@ class _BetaAgent:
             min(params.alpha, params.beta) >= 1 and max(params.alpha, params.beta) + steps < 2**24
         )
         self.fast = BetaSampler(a, b) if fast else None
-        self.a = a
-        self.b = b
-        self.x = np.empty(shape, dtype=np.float32)
-        self.y = np.empty(shape, dtype=np.float32)
+        if self.fast is None:  # numpy's path: the shapes, and buffers for the two gammas
+            self.a = a
+            self.b = b
+            self.x = np.empty(shape, dtype=np.float32)
+            self.y = np.empty(shape, dtype=np.float32)
 
     def choose(self, t: int) -> Array:
         if self.fast is not None:
