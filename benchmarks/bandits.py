@@ -137,7 +137,6 @@ def main() -> None:
     for name in ("ucb1", "epsilon_greedy", "thompson_sampling"):
         algorithm = ALGORITHMS[name].from_params(PARAMS[name])
         ours = time_rlpick(problem, algorithm, steps, args.seeds, args.repeats)
-        check = time_rlpick(problem, algorithm, args.mabwiser_steps, args.seeds, 1)
         met = ours.wall_ns <= TARGET_NS[name]
         ok &= met
         line = (
@@ -150,6 +149,7 @@ def main() -> None:
         theirs = time_mabwiser(
             problem, name, args.mabwiser_steps, args.mabwiser_seeds, args.repeats
         )
+        check = time_rlpick(problem, algorithm, args.mabwiser_steps, args.seeds, 1)
         speedup = theirs.wall_ns / ours.wall_ns
         ok &= speedup >= 1000
         print(
