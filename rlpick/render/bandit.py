@@ -2,25 +2,29 @@
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
 
 from rich import box
 from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
+if TYPE_CHECKING:
+    from rlpick.runners.bandit import BanditResult
+
 
 def _number(value: float | None, digits: int = 1) -> str:
     return "-" if value is None else f"{value:,.{digits}f}"
 
 
-def _params(params: dict[str, Any]) -> str:
+def _params(params: Mapping[str, Any]) -> str:
     return ", ".join(
         f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in params.items()
     )
 
 
-def render(result: Any, console: Console) -> None:
+def render(result: BanditResult, console: Console) -> None:
     problem = result.problem
     means = ", ".join(f"{m:.3g}" for m in problem.means[:12]) + (
         " ..." if problem.arms > 12 else ""
