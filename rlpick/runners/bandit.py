@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import secrets
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -247,15 +247,7 @@ def run(request: RunRequest) -> BanditResult:
                 )
             )
 
-    result = BanditResult(
-        problem=problem,
-        steps=steps,
-        seeds=seeds,
-        seed=seed,
-        runs=tuple(runs),
-        lai_robbins_constant=lai_robbins_constant(problem),
-        notes=notes,
-    )
+    constant = lai_robbins_constant(problem)
     folder = "+".join(r.algorithm for r in runs)
     run_dir = next_run_dir(request.log_folder, folder, request.target)
     plot = None
@@ -266,8 +258,18 @@ def run(request: RunRequest) -> BanditResult:
             run_dir / "regret.png",
             [(r.algorithm, r.curve) for r in runs],
             title=f"{problem.label}: {seeds} seeds, 95% CI bands",
-            lai_robbins_constant=result.lai_robbins_constant,
+            lai_robbins_constant=constant,
         )
-    result = replace(result, run_dir=run_dir, plot=plot)
+    result = BanditResult(
+        problem=problem,
+        steps=steps,
+        seeds=seeds,
+        seed=seed,
+        runs=tuple(runs),
+        lai_robbins_constant=constant,
+        notes=notes,
+        run_dir=run_dir,
+        plot=plot,
+    )
     write_json(run_dir / "result.json", result.to_json())
     return result
