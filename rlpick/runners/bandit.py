@@ -19,6 +19,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from rlpick.bandits.algorithms import ALGORITHMS, BanditAlgorithm
 from rlpick.bandits.problems import BanditProblem, lai_robbins_constant, parse_problem
 from rlpick.bandits.simulate import check_size, simulate
@@ -203,7 +205,6 @@ def problem_notes(problem: BanditProblem) -> tuple[str, ...]:
 
 # -- the run ---------------------------------------------------------------------------
 def run(request: RunRequest) -> BanditResult:
-    import numpy as np
     from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeRemainingColumn
 
     steps = _positive(request, "steps", DEFAULT_STEPS)
