@@ -86,15 +86,20 @@ def _literal(value: Any, level: int = 0, width: int = 92) -> str:
     return "[\n" + "\n".join(items) + f"\n{pad}]"
 
 
-def _chain(plan: RllibPlan) -> str:
+def _sections(plan: RllibPlan) -> list[str]:
+    """The config methods the script calls, in chain order: the first four always (so an
+    edited YAML may fill them), the others when the plan gives them values."""
+    present = {method for method, _ in plan.calls()}
+    return [s for s in SECTIONS if s in SECTIONS[:4] or s in present]
+
+
+def _chain(plan: RllibPlan, sections: list[str]) -> str:
     lines = [
         f"        {plan.rllib.config_class}()",
         '        .environment(env, **sections.get("environment", {}))',
     ]
-    present = {method for method, _ in plan.calls()}
-    for section in SECTIONS[1:]:
-        if section in ("env_runners", "learners", "training") or section in present:
-            lines.append(f'        .{section}(**sections.get("{section}", {{}}))')
+    for section in sections[1:]:
+        lines.append(f'        .{section}(**sections.get("{section}", {{}}))')
     lines.append('        .debugging(seed=params["seed"])')
     return "\n".join(lines)
 
@@ -322,8 +327,7 @@ if __name__ == "__main__":
 
 def script_text(plan: RllibPlan, script: Path) -> str:
     commands = run_commands(script)
-    sections = ["environment", "env_runners", "learners", "training"]
-    sections += [s for s, _ in plan.calls() if s not in sections and s != "debugging"]
+    sections = _sections(plan)
     replacements = {
         "{{ALGO}}": plan.rllib.name,
         "{{ID}}": plan.algorithm,
@@ -339,7 +343,7 @@ def script_text(plan: RllibPlan, script: Path) -> str:
         "{{NOTES}}": _doc_lines(list(plan.notes) or ["none"]),
         "{{PARAMS}}": _literal(to_jsonable(plan.params())),
         "{{SECTION_NAMES}}": repr(sections),
-        "{{CHAIN}}": _chain(plan),
+        "{{CHAIN}}": _chain(plan, sections),
         "{{CHECKPOINT}}": f"checkpoint_{plan.algorithm}_{safe_name(plan.env_name)}",
     }
     text = _TEMPLATE
