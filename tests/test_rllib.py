@@ -98,6 +98,17 @@ def test_layers_catalog_defaults_preset_then_user() -> None:
     assert p.sources == ("CartPole-v1 preset (untuned): a test",)
 
 
+def test_plan_for_keeps_a_given_seed_and_draws_one_when_absent() -> None:
+    from rlpick.catalog import load_catalog
+
+    entry = load_catalog().resolve("ppo")
+    spec = entry.run_spec("rllib")
+    given = runner.plan_for(entry, spec, "CartPole-v1", {"iterations": 1}, seed=7)
+    assert given.seed == 7
+    drawn = runner.plan_for(entry, spec, "CartPole-v1", {"iterations": 1}, seed=None)
+    assert isinstance(drawn.seed, int) and 0 <= drawn.seed < 2**31 - 1
+
+
 def test_default_stop_adds_the_env_threshold_but_a_user_stop_replaces_both() -> None:
     p = plan("appo")
     assert p.timesteps == 100_000 and p.stop_reward == 475.0

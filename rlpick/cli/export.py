@@ -78,8 +78,6 @@ def rllib(
     The script does not import rlpick. It prints how to run it: with python on this machine,
     or with `ray job submit` on a Ray cluster.
     """
-    import numpy as np
-
     from rlpick.export import rllib as exporter
     from rlpick.runners import not_runnable_error
     from rlpick.runners.rllib import ALGORITHMS, STAND_INS, plan_for
@@ -107,8 +105,6 @@ def rllib(
         hyperparam,
         env_kwargs,
     )
-    if seed is None:
-        seed = int(np.random.default_rng().integers(2**31 - 1))
     plan = plan_for(entry, spec, env, options, seed=seed)
     err = stderr()
     with err.status("checking the parameters against the installed RLlib"):

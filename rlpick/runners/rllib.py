@@ -426,9 +426,14 @@ def plan_for(
     target: str,
     options: Mapping[str, Any],
     *,
-    seed: int,
+    seed: int | None,
 ) -> RllibPlan:
-    """``make_plan`` from a catalog entry and its rllib run block."""
+    """``make_plan`` from a catalog entry and its rllib run block; a seed is drawn when
+    ``seed`` is None (the plan, and so result.json or the exported YAML, keeps it)."""
+    if seed is None:
+        import numpy as np
+
+        seed = int(np.random.default_rng().integers(2**31 - 1))
     return make_plan(
         algorithm.id,
         spec.defaults if spec is not None else {},
@@ -909,16 +914,14 @@ def _check_resources(plan: RllibPlan, session: RaySession, cpus: float) -> list[
 
 def run(request: RunRequest) -> RllibResult:
     """Train with RLlib as the plan says; write the checkpoint and result.json."""
-    import numpy as np
     from rich.markup import escape
 
     from rlpick.runs import next_run_dir, write_json
 
     options = request.options
-    seed = options.get("seed")
-    if seed is None:
-        seed = int(np.random.default_rng().integers(2**31 - 1))
-    plan = plan_for(request.algorithm, request.spec, request.target, options, seed=seed)
+    plan = plan_for(
+        request.algorithm, request.spec, request.target, options, seed=options.get("seed")
+    )
     console = request.console
     for note in plan.notes:
         console.print(f"[yellow]note:[/] {escape(note)}", soft_wrap=True)
