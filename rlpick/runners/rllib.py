@@ -556,9 +556,9 @@ def env_creator(custom: str) -> Any:
     return create
 
 
-def required_cpus(plan: RllibPlan, algo_cls: Any, config: Any) -> float:
+def required_cpus(config: Any) -> float:
     """CPUs RLlib's actors ask for (driver, learners, env runners)."""
-    request = algo_cls.default_resource_request(config)
+    request = config.algo_class.default_resource_request(config)
     return float(sum(bundle.get("CPU", 0) for bundle in request.bundles))
 
 
@@ -936,8 +936,7 @@ def run(request: RunRequest) -> RllibResult:
             env = f"rlpick-{plan.env_name}"
             register_env(env, env_creator(plan.custom_env))
         config = build_config(plan, env)
-        algo_cls = config.algo_class
-        cpus = required_cpus(plan, algo_cls, config)
+        cpus = required_cpus(config)
         with console.status(
             "starting Ray" if not options.get("address") else "joining the Ray cluster"
         ):
