@@ -942,15 +942,11 @@ def run(request: RunRequest) -> RllibResult:
         ):
             session = connect(ray, options.get("address"), cpus)
         try:
-            notes = [*plan.notes, *session.notes, *_check_resources(plan, session, cpus)]
-        except RlpickError:
-            if session.started:
-                ray.shutdown()
-            raise
-        for note in notes[len(plan.notes) :]:
-            console.print(f"[yellow]note:[/] {escape(note)}", soft_wrap=True)
-        threads = learner_threads(plan, session.mode)
-        try:
+            session_notes = [*session.notes, *_check_resources(plan, session, cpus)]
+            for note in session_notes:
+                console.print(f"[yellow]note:[/] {escape(note)}", soft_wrap=True)
+            notes = [*plan.notes, *session_notes]
+            threads = learner_threads(plan, session.mode)
             runners = f"{plan.num_env_runners} env runner" + "s" * (plan.num_env_runners != 1)
             with console.status(f"building {plan.rllib.name} ({runners})"):
                 try:
