@@ -98,6 +98,8 @@ STAND_INS: dict[str, tuple[str, str]] = {"ape_x": ("appo", APE_X_NOTE)}
 #: but the connection and the free-form ones (everything else in the defaults is an RLlib
 #: config value).
 RUN_SETTINGS = tuple(sorted(RUNNERS["rllib"].options - {"address", "hyperparam", "env_kwargs"}))
+#: The run settings that stop training; a run needs at least one.
+STOP_SETTINGS = ("iterations", "timesteps", "stop_reward")
 #: rlpick's own defaults for every RLlib run; the catalog entry's run block overrides them.
 BASE_SETTINGS: dict[str, Any] = {
     "num_env_runners": 1,
@@ -361,10 +363,10 @@ def make_plan(
         merged.update(preset.values)
         tuned = "tuned" if preset.tuned else "untuned"
         sources.append(f"{target_env.name} preset ({tuned}): {preset.source}")
-    user_stop = {k for k in ("iterations", "timesteps", "stop_reward") if k in options}
+    user_stop = any(k in options for k in STOP_SETTINGS)
     if user_stop:
         # A stop condition the user gives replaces the catalog's budget, not adds to it.
-        for name in ("iterations", "timesteps", "stop_reward"):
+        for name in STOP_SETTINGS:
             merged.pop(name, None)
     settings = {k: merged.pop(k) for k in RUN_SETTINGS if k in merged}
     settings.update({k: options[k] for k in RUN_SETTINGS if k in options})
@@ -377,7 +379,7 @@ def make_plan(
             f"training stops early at {target_env.name}'s reward threshold {threshold:g} "
             "(set --stop-reward to change it)"
         )
-    if not any(settings.get(k) is not None for k in ("iterations", "timesteps", "stop_reward")):
+    if not any(settings.get(k) is not None for k in STOP_SETTINGS):
         raise UsageError(
             "the run has no stop condition",
             hint="give --iterations, --timesteps or --stop-reward",
