@@ -158,14 +158,17 @@ def runner_for(key: str) -> RunnerInfo:
         raise UsageError(f"unknown runner {key!r}; known runners: {', '.join(RUNNERS)}") from None
 
 
+def flag(option: str) -> str:
+    """The command-line flag of a run option: ``'num_env_runners'`` -> ``'--num-env-runners'``."""
+    return "--" + option.replace("_", "-")
+
+
 def check_options(info: RunnerInfo, algorithm_id: str, given: Mapping[str, Any]) -> None:
     """Refuse options that mean nothing to this runner, before any work starts."""
     stray = sorted(name for name in given if not info.accepts(name))
     if stray:
-        flags = ", ".join("--" + name.replace("_", "-") for name in stray)
-        accepted = ", ".join(
-            "--" + n.replace("_", "-") for n in sorted(info.options | COMMON_OPTIONS)
-        )
+        flags = ", ".join(flag(name) for name in stray)
+        accepted = ", ".join(flag(n) for n in sorted(info.options | COMMON_OPTIONS))
         raise UsageError(
             f"{flags} does not apply to {algorithm_id} (runner {info.key}: {info.title})",
             hint=f"this runner accepts: {accepted}",

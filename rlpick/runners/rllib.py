@@ -34,7 +34,7 @@ from types import ModuleType
 from typing import TYPE_CHECKING, Any
 
 from rlpick.errors import MissingDependencyError, RlpickError, UsageError
-from rlpick.runners import RUNNERS
+from rlpick.runners import RUNNERS, flag
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -298,13 +298,13 @@ def route(key: str) -> tuple[str, str]:
 
 
 def _positive(name: str, value: Any, *, zero: bool = False, number: type = int) -> Any:
-    flag = "--" + name.replace("_", "-")
+    option = flag(name)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise UsageError(f"{flag} must be a number, got {value!r}")
+        raise UsageError(f"{option} must be a number, got {value!r}")
     if number is int and int(value) != value:
-        raise UsageError(f"{flag} must be a whole number, got {value!r}")
+        raise UsageError(f"{option} must be a whole number, got {value!r}")
     if value < 0 or (value == 0 and not zero):
-        raise UsageError(f"{flag} must be {'>= 0' if zero else '>= 1'}, got {value}")
+        raise UsageError(f"{option} must be {'>= 0' if zero else '>= 1'}, got {value}")
     return number(value)
 
 
