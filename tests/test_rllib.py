@@ -103,6 +103,7 @@ def test_plan_for_keeps_a_given_seed_and_draws_one_when_absent() -> None:
 
     entry = load_catalog().resolve("ppo")
     spec = entry.run_spec("rllib")
+    assert spec is not None
     given = runner.plan_for(entry, spec, "CartPole-v1", {"iterations": 1}, seed=7)
     assert given.seed == 7
     drawn = runner.plan_for(entry, spec, "CartPole-v1", {"iterations": 1}, seed=None)

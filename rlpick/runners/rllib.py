@@ -424,7 +424,7 @@ def make_plan(
 
 def plan_for(
     algorithm: Algorithm,
-    spec: RunSpec | None,
+    spec: RunSpec,
     target: str,
     options: Mapping[str, Any],
     *,
@@ -438,8 +438,8 @@ def plan_for(
         seed = int(np.random.default_rng().integers(2**31 - 1))
     return make_plan(
         algorithm.id,
-        spec.defaults if spec is not None else {},
-        spec.presets if spec is not None else {},
+        spec.defaults,
+        spec.presets,
         target,
         options,
         seed=seed,
