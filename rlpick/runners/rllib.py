@@ -914,6 +914,11 @@ def _check_resources(plan: RllibPlan, session: RaySession, cpus: float) -> list[
     return notes
 
 
+_TRACEBACK_HINT = (
+    "rerun with --debug for the traceback; Ray's logs are under /tmp/ray/session_latest/logs"
+)
+
+
 def run(request: RunRequest) -> RllibResult:
     """Train with RLlib as the plan says; write the checkpoint and result.json."""
     from rich.markup import escape
@@ -959,8 +964,7 @@ def run(request: RunRequest) -> RllibResult:
                     raise RlpickError(
                         f"RLlib could not build {plan.rllib.name} on {plan.env_name}: "
                         f"{_first_line(exc)}",
-                        hint="rerun with --debug for the traceback; Ray's logs are under "
-                        "/tmp/ray/session_latest/logs",
+                        hint=_TRACEBACK_HINT,
                     ) from exc
             setup_seconds = time.perf_counter() - setup_started
             try:
@@ -975,8 +979,7 @@ def run(request: RunRequest) -> RllibResult:
             except Exception as exc:
                 raise RlpickError(
                     f"RLlib training failed: {_first_line(exc)}",
-                    hint="rerun with --debug for the traceback; Ray's logs are under "
-                    "/tmp/ray/session_latest/logs",
+                    hint=_TRACEBACK_HINT,
                 ) from exc
             finally:
                 algo.stop()
