@@ -12,10 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from rlpick.errors import RlpickError, UsageError
-from rlpick.runners.rllib import MIN_RAY, SECTIONS, RllibPlan
+from rlpick.runners.rllib import MIN_RAY, SECTIONS, RllibPlan, params_yaml
 from rlpick.runs import safe_name, to_jsonable
 
 
@@ -69,7 +67,7 @@ def yaml_text(plan: RllibPlan, script_name: str) -> str:
         f"# Parameters of {script_name} (written by `rlpick export rllib`).\n"
         f"# Edit a copy and run `python {script_name} --config <file>` to use it instead.\n"
     )
-    return header + yaml.safe_dump(to_jsonable(plan.params()), sort_keys=False)
+    return header + params_yaml(plan)
 
 
 def _literal(value: Any, level: int = 0, width: int = 92) -> str:

@@ -253,6 +253,15 @@ class RllibPlan:
         }
 
 
+def params_yaml(plan: RllibPlan) -> str:
+    """``plan.params()`` as YAML, in the plan's order: the run's config.yml, the export's YAML."""
+    import yaml
+
+    from rlpick.runs import to_jsonable
+
+    return yaml.safe_dump(to_jsonable(plan.params()), sort_keys=False)
+
+
 # -- planning (no ray) ----------------------------------------------------------------
 
 
@@ -1031,9 +1040,7 @@ def _write_run_files(result: RllibResult, run_dir: Path, options: Mapping[str, A
 
     params_dir = run_dir / result.plan.env_name
     params_dir.mkdir(exist_ok=True)
-    (params_dir / "config.yml").write_text(
-        yaml.safe_dump(to_jsonable(result.plan.params()), sort_keys=False), encoding="utf-8"
-    )
+    (params_dir / "config.yml").write_text(params_yaml(result.plan), encoding="utf-8")
     (params_dir / "args.yml").write_text(
         yaml.safe_dump(to_jsonable(dict(options)), sort_keys=True), encoding="utf-8"
     )
