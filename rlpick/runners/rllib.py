@@ -34,7 +34,7 @@ from types import ModuleType
 from typing import TYPE_CHECKING, Any
 
 from rlpick.errors import MissingDependencyError, RlpickError, UsageError
-from rlpick.runners import RUNNERS
+from rlpick.runners import RUNNERS, flag
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -98,6 +98,8 @@ STAND_INS: dict[str, tuple[str, str]] = {"ape_x": ("appo", APE_X_NOTE)}
 #: but the connection and the free-form ones (everything else in the defaults is an RLlib
 #: config value).
 RUN_SETTINGS = tuple(sorted(RUNNERS["rllib"].options - {"address", "hyperparam", "env_kwargs"}))
+#: The run settings that stop training; a run needs at least one.
+STOP_SETTINGS = ("iterations", "timesteps", "stop_reward")
 #: rlpick's own defaults for every RLlib run; the catalog entry's run block overrides them.
 BASE_SETTINGS: dict[str, Any] = {
     "num_env_runners": 1,
@@ -251,6 +253,15 @@ class RllibPlan:
         }
 
 
+def params_yaml(plan: RllibPlan) -> str:
+    """``plan.params()`` as YAML, in the plan's order: the run's config.yml, the export's YAML."""
+    import yaml
+
+    from rlpick.runs import to_jsonable
+
+    return yaml.safe_dump(to_jsonable(plan.params()), sort_keys=False)
+
+
 # -- planning (no ray) ----------------------------------------------------------------
 
 
@@ -296,13 +307,13 @@ def route(key: str) -> tuple[str, str]:
 
 
 def _positive(name: str, value: Any, *, zero: bool = False, number: type = int) -> Any:
-    flag = "--" + name.replace("_", "-")
+    option = flag(name)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise UsageError(f"{flag} must be a number, got {value!r}")
+        raise UsageError(f"{option} must be a number, got {value!r}")
     if number is int and int(value) != value:
-        raise UsageError(f"{flag} must be a whole number, got {value!r}")
+        raise UsageError(f"{option} must be a whole number, got {value!r}")
     if value < 0 or (value == 0 and not zero):
-        raise UsageError(f"{flag} must be {'>= 0' if zero else '>= 1'}, got {value}")
+        raise UsageError(f"{option} must be {'>= 0' if zero else '>= 1'}, got {value}")
     return number(value)
 
 
@@ -361,10 +372,10 @@ def make_plan(
         merged.update(preset.values)
         tuned = "tuned" if preset.tuned else "untuned"
         sources.append(f"{target_env.name} preset ({tuned}): {preset.source}")
-    user_stop = {k for k in ("iterations", "timesteps", "stop_reward") if k in options}
+    user_stop = any(k in options for k in STOP_SETTINGS)
     if user_stop:
         # A stop condition the user gives replaces the catalog's budget, not adds to it.
-        for name in ("iterations", "timesteps", "stop_reward"):
+        for name in STOP_SETTINGS:
             merged.pop(name, None)
     settings = {k: merged.pop(k) for k in RUN_SETTINGS if k in merged}
     settings.update({k: options[k] for k in RUN_SETTINGS if k in options})
@@ -377,7 +388,7 @@ def make_plan(
             f"training stops early at {target_env.name}'s reward threshold {threshold:g} "
             "(set --stop-reward to change it)"
         )
-    if not any(settings.get(k) is not None for k in ("iterations", "timesteps", "stop_reward")):
+    if not any(settings.get(k) is not None for k in STOP_SETTINGS):
         raise UsageError(
             "the run has no stop condition",
             hint="give --iterations, --timesteps or --stop-reward",
@@ -422,17 +433,22 @@ def make_plan(
 
 def plan_for(
     algorithm: Algorithm,
-    spec: RunSpec | None,
+    spec: RunSpec,
     target: str,
     options: Mapping[str, Any],
     *,
-    seed: int,
+    seed: int | None,
 ) -> RllibPlan:
-    """``make_plan`` from a catalog entry and its rllib run block."""
+    """``make_plan`` from a catalog entry and its rllib run block; a seed is drawn when
+    ``seed`` is None (the plan, and so result.json or the exported YAML, keeps it)."""
+    if seed is None:
+        import numpy as np
+
+        seed = int(np.random.default_rng().integers(2**31 - 1))
     return make_plan(
         algorithm.id,
-        spec.defaults if spec is not None else {},
-        spec.presets if spec is not None else {},
+        spec.defaults,
+        spec.presets,
         target,
         options,
         seed=seed,
@@ -551,9 +567,9 @@ def env_creator(custom: str) -> Any:
     return create
 
 
-def required_cpus(plan: RllibPlan, algo_cls: Any, config: Any) -> float:
+def required_cpus(config: Any) -> float:
     """CPUs RLlib's actors ask for (driver, learners, env runners)."""
-    request = algo_cls.default_resource_request(config)
+    request = config.algo_class.default_resource_request(config)
     return float(sum(bundle.get("CPU", 0) for bundle in request.bundles))
 
 
@@ -907,18 +923,21 @@ def _check_resources(plan: RllibPlan, session: RaySession, cpus: float) -> list[
     return notes
 
 
+_TRACEBACK_HINT = (
+    "rerun with --debug for the traceback; Ray's logs are under /tmp/ray/session_latest/logs"
+)
+
+
 def run(request: RunRequest) -> RllibResult:
     """Train with RLlib as the plan says; write the checkpoint and result.json."""
-    import numpy as np
     from rich.markup import escape
 
     from rlpick.runs import next_run_dir, write_json
 
     options = request.options
-    seed = options.get("seed")
-    if seed is None:
-        seed = int(np.random.default_rng().integers(2**31 - 1))
-    plan = plan_for(request.algorithm, request.spec, request.target, options, seed=seed)
+    plan = plan_for(
+        request.algorithm, request.spec, request.target, options, seed=options.get("seed")
+    )
     console = request.console
     for note in plan.notes:
         console.print(f"[yellow]note:[/] {escape(note)}", soft_wrap=True)
@@ -933,22 +952,17 @@ def run(request: RunRequest) -> RllibResult:
             env = f"rlpick-{plan.env_name}"
             register_env(env, env_creator(plan.custom_env))
         config = build_config(plan, env)
-        algo_cls = config.algo_class
-        cpus = required_cpus(plan, algo_cls, config)
+        cpus = required_cpus(config)
         with console.status(
             "starting Ray" if not options.get("address") else "joining the Ray cluster"
         ):
             session = connect(ray, options.get("address"), cpus)
         try:
-            notes = [*plan.notes, *session.notes, *_check_resources(plan, session, cpus)]
-        except RlpickError:
-            if session.started:
-                ray.shutdown()
-            raise
-        for note in notes[len(plan.notes) :]:
-            console.print(f"[yellow]note:[/] {escape(note)}", soft_wrap=True)
-        threads = learner_threads(plan, session.mode)
-        try:
+            session_notes = [*session.notes, *_check_resources(plan, session, cpus)]
+            for note in session_notes:
+                console.print(f"[yellow]note:[/] {escape(note)}", soft_wrap=True)
+            notes = [*plan.notes, *session_notes]
+            threads = learner_threads(plan, session.mode)
             runners = f"{plan.num_env_runners} env runner" + "s" * (plan.num_env_runners != 1)
             with console.status(f"building {plan.rllib.name} ({runners})"):
                 try:
@@ -959,8 +973,7 @@ def run(request: RunRequest) -> RllibResult:
                     raise RlpickError(
                         f"RLlib could not build {plan.rllib.name} on {plan.env_name}: "
                         f"{_first_line(exc)}",
-                        hint="rerun with --debug for the traceback; Ray's logs are under "
-                        "/tmp/ray/session_latest/logs",
+                        hint=_TRACEBACK_HINT,
                     ) from exc
             setup_seconds = time.perf_counter() - setup_started
             try:
@@ -975,8 +988,7 @@ def run(request: RunRequest) -> RllibResult:
             except Exception as exc:
                 raise RlpickError(
                     f"RLlib training failed: {_first_line(exc)}",
-                    hint="rerun with --debug for the traceback; Ray's logs are under "
-                    "/tmp/ray/session_latest/logs",
+                    hint=_TRACEBACK_HINT,
                 ) from exc
             finally:
                 algo.stop()
@@ -1028,9 +1040,7 @@ def _write_run_files(result: RllibResult, run_dir: Path, options: Mapping[str, A
 
     params_dir = run_dir / result.plan.env_name
     params_dir.mkdir(exist_ok=True)
-    (params_dir / "config.yml").write_text(
-        yaml.safe_dump(to_jsonable(result.plan.params()), sort_keys=False), encoding="utf-8"
-    )
+    (params_dir / "config.yml").write_text(params_yaml(result.plan), encoding="utf-8")
     (params_dir / "args.yml").write_text(
         yaml.safe_dump(to_jsonable(dict(options)), sort_keys=True), encoding="utf-8"
     )
