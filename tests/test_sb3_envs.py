@@ -157,3 +157,15 @@ def test_bad_env_kwargs_name_the_option(tmp_path):
     assert result.exit_code == 1
     assert "cannot create LineEnv with --env-kwargs {'lenght': 3}" in flat(result)
     assert not any(tmp_path.rglob("*"))
+
+
+def test_a_class_under_another_name_is_created_by_its_own(tmp_path, monkeypatch):
+    # mod:Walk where mod does `from test_sb3_envs import LineEnv as Walk`: the class is
+    # found under the name given, and created (in the probe and the vec envs) as itself.
+    (tmp_path / "rlpick_alias_envs.py").write_text("from test_sb3_envs import LineEnv as Walk\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    logs = tmp_path / "logs"
+    result = invoke("run", "ppo", "rlpick_alias_envs:Walk", "-f", str(logs), *QUICK, "--json")
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["env"] == "LineEnv" and data["target"] == "rlpick_alias_envs:Walk"

@@ -33,28 +33,30 @@ GOAL_KEYS = frozenset({"observation", "achieved_goal", "desired_goal"})
 
 @dataclass(frozen=True)
 class EnvFactory:
-    """A picklable env constructor: SubprocVecEnv ships it to its worker processes."""
+    """A picklable env constructor: SubprocVecEnv ships it to its worker processes.
+
+    The class is pickled by reference (its own module and name), so an alias such as
+    ``mod:Walk`` for ``from other import LineEnv as Walk`` works; ``module`` is imported
+    first so that a ``module:Env-id`` is registered in a fresh worker too.
+    """
 
     env_id: str | None
     module: str | None
-    class_name: str | None
+    env_class: Any = None
     kwargs: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
     def for_target(cls, target: EnvTarget, kwargs: dict[str, Any] | None) -> EnvFactory:
-        class_name = None if target.env_class is None else target.env_class.__qualname__
-        return cls(target.env_id, target.module, class_name, dict(kwargs or {}))
+        return cls(target.env_id, target.module, target.env_class, dict(kwargs or {}))
 
     def __call__(self) -> Any:
         import gymnasium
 
-        module = importlib.import_module(self.module) if self.module else None
+        if self.module:
+            importlib.import_module(self.module)
         if self.env_id is not None:
             return gymnasium.make(self.env_id, **self.kwargs)
-        obj: Any = module
-        for part in (self.class_name or "").split("."):
-            obj = getattr(obj, part)
-        return obj(**self.kwargs)
+        return self.env_class(**self.kwargs)
 
 
 @dataclass(frozen=True)
