@@ -103,17 +103,45 @@ def resolve(target: str) -> EnvTarget:
     return EnvTarget(text=target, env_id=env_id, notes=notes)
 
 
-def make(target: EnvTarget, env_kwargs: dict[str, Any] | None = None, **make_kwargs: Any) -> Any:
-    """Create the env; bad keyword arguments become a clear error."""
-    import gymnasium
+@dataclass(frozen=True)
+class EnvFactory:
+    """A picklable env constructor: SubprocVecEnv ships it to its worker processes.
 
-    kwargs = dict(env_kwargs or {})
+    The class is pickled by reference (its own module and name), so an alias such as
+    ``mod:Walk`` for ``from other import LineEnv as Walk`` works; ``module`` is imported
+    first so that a ``module:Env-id`` is registered in a fresh worker too.
+    """
+
+    env_id: str | None
+    module: str | None
+    env_class: Any = None
+    kwargs: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def for_target(cls, target: EnvTarget, kwargs: dict[str, Any] | None) -> EnvFactory:
+        return cls(target.env_id, target.module, target.env_class, dict(kwargs or {}))
+
+    def __call__(self) -> Any:
+        import gymnasium
+
+        if self.module:
+            importlib.import_module(self.module)
+        if self.env_id is not None:
+            return gymnasium.make(self.env_id, **self.kwargs)
+        return self.env_class(**self.kwargs)
+
+
+def build(factory: EnvFactory, name: str) -> Any:
+    """One env from ``factory``; bad keyword arguments become a clear error."""
     try:
-        if target.env_id is not None:
-            return gymnasium.make(target.env_id, **kwargs, **make_kwargs)
-        return target.env_class(**kwargs)
+        return factory()
     except TypeError as exc:
         raise RlpickError(
-            f"cannot create {target.name} with --env-kwargs {kwargs}: {exc}",
+            f"cannot create {name} with --env-kwargs {factory.kwargs}: {exc}",
             hint="check the option names in the env's documentation",
         ) from None
+
+
+def make(target: EnvTarget, env_kwargs: dict[str, Any] | None = None) -> Any:
+    """Create the env; bad keyword arguments become a clear error."""
+    return build(EnvFactory.for_target(target, env_kwargs), target.name)

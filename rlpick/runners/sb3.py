@@ -22,14 +22,13 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
-from rlpick.envs import EnvTarget, resolve
+from rlpick.envs import EnvFactory, EnvTarget, resolve
 from rlpick.errors import RlpickError, UsageError
 from rlpick.runners import RunRequest
 from rlpick.runs import next_run_dir
 from rlpick.sb3 import algorithms as algos
 from rlpick.sb3.envs import (
     VEC_ENVS,
-    EnvFactory,
     EnvInfo,
     check_fit,
     inspect_env,

@@ -7,16 +7,15 @@ handle) is reported before a run folder exists or training starts.
 
 from __future__ import annotations
 
-import importlib
 import io
 import re
 import warnings
 from contextlib import redirect_stdout
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from rlpick.envs import EnvTarget
+from rlpick.envs import EnvFactory, EnvTarget, build
 from rlpick.errors import MissingDependencyError, RlpickError, UsageError
 from rlpick.sb3.algorithms import (
     CONTINUOUS,
@@ -29,34 +28,6 @@ from rlpick.sb3.algorithms import (
 
 VEC_ENVS = ("dummy", "subproc")
 GOAL_KEYS = frozenset({"observation", "achieved_goal", "desired_goal"})
-
-
-@dataclass(frozen=True)
-class EnvFactory:
-    """A picklable env constructor: SubprocVecEnv ships it to its worker processes.
-
-    The class is pickled by reference (its own module and name), so an alias such as
-    ``mod:Walk`` for ``from other import LineEnv as Walk`` works; ``module`` is imported
-    first so that a ``module:Env-id`` is registered in a fresh worker too.
-    """
-
-    env_id: str | None
-    module: str | None
-    env_class: Any = None
-    kwargs: dict[str, Any] = field(default_factory=dict)
-
-    @classmethod
-    def for_target(cls, target: EnvTarget, kwargs: dict[str, Any] | None) -> EnvFactory:
-        return cls(target.env_id, target.module, target.env_class, dict(kwargs or {}))
-
-    def __call__(self) -> Any:
-        import gymnasium
-
-        if self.module:
-            importlib.import_module(self.module)
-        if self.env_id is not None:
-            return gymnasium.make(self.env_id, **self.kwargs)
-        return self.env_class(**self.kwargs)
 
 
 @dataclass(frozen=True)
@@ -99,17 +70,12 @@ def create(factory: EnvFactory, name: str) -> Any:
     from gymnasium.error import DependencyNotInstalled, Error
 
     try:
-        return factory()
+        return build(factory, name)
     except DependencyNotInstalled as exc:
         hint = re.search(r"pip install [^`'\"]+", str(exc))
         raise MissingDependencyError(
             f"{name} needs a package that is not installed: {exc}",
             hint=hint.group(0).strip().rstrip(".") if hint else None,
-        ) from None
-    except TypeError as exc:
-        raise RlpickError(
-            f"cannot create {name} with --env-kwargs {factory.kwargs}: {exc}",
-            hint="check the option names in the env's documentation",
         ) from None
     except (Error, ValueError, AssertionError, ImportError, AttributeError) as exc:
         raise RlpickError(f"cannot create {name}: {type(exc).__name__}: {exc}") from None
