@@ -31,6 +31,7 @@ from rlpick.sb3.envs import (
     VEC_ENVS,
     EnvInfo,
     check_fit,
+    close,
     inspect_env,
     load_normalization,
     make_vec,
@@ -342,14 +343,6 @@ def _build_model(plan: Plan, venv: Any) -> Any:
         ) from None
 
 
-def _close(*envs: Any) -> None:
-    for env in envs:
-        try:
-            env.close()
-        except Exception:  # a dead subprocess after Ctrl-C must not hide the saved results
-            continue
-
-
 def train(plan: Plan, console: Console) -> Sb3Result:
     """Train as planned; the run folder gets every file, even when training is interrupted."""
     from rlpick.render.sb3 import render_plan
@@ -422,7 +415,7 @@ def train(plan: Plan, console: Console) -> Sb3Result:
                 except KeyboardInterrupt:
                     interrupted = True
         finally:
-            _close(*(e for e in (venv, eval_venv) if e is not None))
+            close(*(e for e in (venv, eval_venv) if e is not None))
 
     points = tuple(evaluation.points) if evaluation is not None else ()
     result = _result(
@@ -556,7 +549,7 @@ def evaluate_run(
                 model, venv, episodes, runs_on.masking, console
             )
         finally:
-            _close(venv)
+            close(venv)
     return EvalReport(
         run_dir=run_dir,
         algorithm=algorithm.id,

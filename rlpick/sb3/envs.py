@@ -101,7 +101,7 @@ def check_custom(factory: EnvFactory, name: str) -> tuple[str, ...]:
             hint="fix the env so it follows the Gymnasium API (https://gymnasium.farama.org/api/env/), then run again",
         ) from None
     finally:
-        _close(env)
+        close(env)
     notes: dict[str, None] = {}
     messages = [str(w.message) for w in caught]
     if printed.getvalue().strip():
@@ -147,7 +147,7 @@ def inspect_env(target: EnvTarget, env_kwargs: dict[str, Any] | None) -> tuple[E
             notes=notes,
         )
     finally:
-        _close(env)
+        close(env)
     return factory, info
 
 
@@ -219,8 +219,10 @@ def load_normalization(path: Path, venv: Any) -> Any:
     return env
 
 
-def _close(env: Any) -> None:
-    try:
-        env.close()
-    except Exception:  # closing a broken or half-built env must not hide the real error
-        return
+def close(*envs: Any) -> None:
+    """Close each env; a broken, half-built or dead (Ctrl-C) one must not hide the real error."""
+    for env in envs:
+        try:
+            env.close()
+        except Exception:
+            continue
