@@ -28,9 +28,9 @@ from rlpick.runners import RunRequest
 from rlpick.runs import next_run_dir
 from rlpick.sb3 import algorithms as algos
 from rlpick.sb3.envs import (
-    VEC_ENVS,
     EnvInfo,
     check_fit,
+    check_vec_env,
     close,
     inspect_env,
     load_normalization,
@@ -148,9 +148,7 @@ def draw_seed(rng: np.random.Generator) -> int:
 def plan(request: RunRequest, rng: np.random.Generator | None = None) -> Plan:
     """Check everything a run needs, from options to hyperparameters, without side effects."""
     algorithm = algos.get(request.algorithm.id)
-    vec_env = str(request.option("vec_env", "dummy"))
-    if vec_env not in VEC_ENVS:
-        raise UsageError(f"--vec-env must be one of {', '.join(VEC_ENVS)}, got {vec_env!r}")
+    vec_env = check_vec_env(str(request.option("vec_env", "dummy")))
     device_option = request.option("device")
     if device_option is not None and device_option not in DEVICES:
         raise UsageError(f"--device must be one of {', '.join(DEVICES)}, got {device_option!r}")

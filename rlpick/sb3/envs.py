@@ -176,12 +176,17 @@ def check_fit(algorithm: Sb3Algorithm, info: EnvInfo, runs_on: Sb3Algorithm) -> 
         )
 
 
+def check_vec_env(name: str) -> str:
+    """``name`` if it is a --vec-env rlpick knows (checkable before SB3 is imported)."""
+    if name not in VEC_ENVS:
+        raise UsageError(f"--vec-env must be one of {', '.join(VEC_ENVS)}, got {name!r}")
+    return name
+
+
 def vec_env_class(name: str) -> Any:
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
-    if name not in VEC_ENVS:
-        raise UsageError(f"--vec-env must be one of {', '.join(VEC_ENVS)}, got {name!r}")
-    return DummyVecEnv if name == "dummy" else SubprocVecEnv
+    return DummyVecEnv if check_vec_env(name) == "dummy" else SubprocVecEnv
 
 
 def make_vec(
