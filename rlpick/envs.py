@@ -57,10 +57,8 @@ def resolve_id(name: str, registry: dict[str, Any] | None = None) -> tuple[str, 
         return name, ()
     match = _VERSION.match(name)
     base = match.group("name") if match else name
-    versions = sorted(
-        (k for k in registry if _VERSION.match(k) and _VERSION.match(k).group("name") == base),  # type: ignore[union-attr]
-        key=lambda k: int(_VERSION.match(k).group("version") or 0),  # type: ignore[union-attr]
-    )
+    same_base = {k: m for k in registry if (m := _VERSION.match(k)) and m.group("name") == base}
+    versions = sorted(same_base, key=lambda k: int(same_base[k].group("version") or 0))
     if versions and (match is None or match.group("version") is None):
         return versions[-1], (f"{name} resolved to {versions[-1]}, the newest registered version",)
     lowered = {k.lower(): k for k in registry}
