@@ -585,7 +585,8 @@ def _read_run(run_dir: Path) -> Mapping[str, Any]:
 
 def _evaluate_with_progress(
     model: Any, env: Any, episodes: int, masking: bool, console: Console
-) -> tuple[list[float], list[int]]:
+) -> tuple[np.ndarray, np.ndarray]:
+    """``episode_returns`` with a bar of the episodes done on ``console``."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn
     from rich.progress import Progress as RichProgress
 
@@ -597,6 +598,6 @@ def _evaluate_with_progress(
         def count(locals_: dict[str, Any], _globals: dict[str, Any]) -> None:
             bar.update(task, completed=int(np.sum(locals_["episode_counts"])))
 
-        rewards, lengths = episode_returns(model, env, episodes, masking, callback=count)
+        returns = episode_returns(model, env, episodes, masking, callback=count)
         bar.update(task, completed=episodes)
-    return [float(r) for r in rewards], [int(n) for n in lengths]
+    return returns
