@@ -158,10 +158,7 @@ def resolve(
     for layer in layers:
         for key, value in layer.values.items():
             if key in fixed:
-                error = UsageError if layer.user else RlpickError
-                raise error(
-                    f"{key} is set by rlpick for this run and cannot be changed (from {layer.where})"
-                )
+                raise _fail(layer, f"{key} is set by rlpick for this run and cannot be changed")
             if key not in valid:
                 raise _unknown_key(key, valid, layer, class_name)
             merged[key] = Setting(key, _checked(key, value, layer), layer.source)
