@@ -22,16 +22,16 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
-from rlpick.envs import EnvTarget, resolve
+from rlpick.envs import EnvFactory, EnvTarget, resolve
 from rlpick.errors import RlpickError, UsageError
 from rlpick.runners import RunRequest
 from rlpick.runs import next_run_dir
 from rlpick.sb3 import algorithms as algos
 from rlpick.sb3.envs import (
-    VEC_ENVS,
-    EnvFactory,
     EnvInfo,
     check_fit,
+    check_vec_env,
+    close,
     inspect_env,
     load_normalization,
     make_vec,
@@ -148,9 +148,7 @@ def draw_seed(rng: np.random.Generator) -> int:
 def plan(request: RunRequest, rng: np.random.Generator | None = None) -> Plan:
     """Check everything a run needs, from options to hyperparameters, without side effects."""
     algorithm = algos.get(request.algorithm.id)
-    vec_env = str(request.option("vec_env", "dummy"))
-    if vec_env not in VEC_ENVS:
-        raise UsageError(f"--vec-env must be one of {', '.join(VEC_ENVS)}, got {vec_env!r}")
+    vec_env = check_vec_env(str(request.option("vec_env", "dummy")))
     device_option = request.option("device")
     if device_option is not None and device_option not in DEVICES:
         raise UsageError(f"--device must be one of {', '.join(DEVICES)}, got {device_option!r}")
@@ -343,14 +341,6 @@ def _build_model(plan: Plan, venv: Any) -> Any:
         ) from None
 
 
-def _close(*envs: Any) -> None:
-    for env in envs:
-        try:
-            env.close()
-        except Exception:  # a dead subprocess after Ctrl-C must not hide the saved results
-            continue
-
-
 def train(plan: Plan, console: Console) -> Sb3Result:
     """Train as planned; the run folder gets every file, even when training is interrupted."""
     from rlpick.render.sb3 import render_plan
@@ -423,7 +413,7 @@ def train(plan: Plan, console: Console) -> Sb3Result:
                 except KeyboardInterrupt:
                     interrupted = True
         finally:
-            _close(*(e for e in (venv, eval_venv) if e is not None))
+            close(*(e for e in (venv, eval_venv) if e is not None))
 
     points = tuple(evaluation.points) if evaluation is not None else ()
     result = _result(
@@ -557,7 +547,7 @@ def evaluate_run(
                 model, venv, episodes, runs_on.masking, console
             )
         finally:
-            _close(venv)
+            close(venv)
     return EvalReport(
         run_dir=run_dir,
         algorithm=algorithm.id,
@@ -595,7 +585,8 @@ def _read_run(run_dir: Path) -> Mapping[str, Any]:
 
 def _evaluate_with_progress(
     model: Any, env: Any, episodes: int, masking: bool, console: Console
-) -> tuple[list[float], list[int]]:
+) -> tuple[np.ndarray, np.ndarray]:
+    """``episode_returns`` with a bar of the episodes done on ``console``."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn
     from rich.progress import Progress as RichProgress
 
@@ -607,6 +598,6 @@ def _evaluate_with_progress(
         def count(locals_: dict[str, Any], _globals: dict[str, Any]) -> None:
             bar.update(task, completed=int(np.sum(locals_["episode_counts"])))
 
-        rewards, lengths = episode_returns(model, env, episodes, masking, callback=count)
+        returns = episode_returns(model, env, episodes, masking, callback=count)
         bar.update(task, completed=episodes)
-    return [float(r) for r in rewards], [int(n) for n in lengths]
+    return returns

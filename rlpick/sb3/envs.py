@@ -7,16 +7,15 @@ handle) is reported before a run folder exists or training starts.
 
 from __future__ import annotations
 
-import importlib
 import io
 import re
 import warnings
 from contextlib import redirect_stdout
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from rlpick.envs import EnvTarget
+from rlpick.envs import EnvFactory, EnvTarget, build
 from rlpick.errors import MissingDependencyError, RlpickError, UsageError
 from rlpick.sb3.algorithms import (
     CONTINUOUS,
@@ -29,32 +28,6 @@ from rlpick.sb3.algorithms import (
 
 VEC_ENVS = ("dummy", "subproc")
 GOAL_KEYS = frozenset({"observation", "achieved_goal", "desired_goal"})
-
-
-@dataclass(frozen=True)
-class EnvFactory:
-    """A picklable env constructor: SubprocVecEnv ships it to its worker processes."""
-
-    env_id: str | None
-    module: str | None
-    class_name: str | None
-    kwargs: dict[str, Any] = field(default_factory=dict)
-
-    @classmethod
-    def for_target(cls, target: EnvTarget, kwargs: dict[str, Any] | None) -> EnvFactory:
-        class_name = None if target.env_class is None else target.env_class.__qualname__
-        return cls(target.env_id, target.module, class_name, dict(kwargs or {}))
-
-    def __call__(self) -> Any:
-        import gymnasium
-
-        module = importlib.import_module(self.module) if self.module else None
-        if self.env_id is not None:
-            return gymnasium.make(self.env_id, **self.kwargs)
-        obj: Any = module
-        for part in (self.class_name or "").split("."):
-            obj = getattr(obj, part)
-        return obj(**self.kwargs)
 
 
 @dataclass(frozen=True)
@@ -97,17 +70,12 @@ def create(factory: EnvFactory, name: str) -> Any:
     from gymnasium.error import DependencyNotInstalled, Error
 
     try:
-        return factory()
+        return build(factory, name)
     except DependencyNotInstalled as exc:
         hint = re.search(r"pip install [^`'\"]+", str(exc))
         raise MissingDependencyError(
             f"{name} needs a package that is not installed: {exc}",
             hint=hint.group(0).strip().rstrip(".") if hint else None,
-        ) from None
-    except TypeError as exc:
-        raise RlpickError(
-            f"cannot create {name} with --env-kwargs {factory.kwargs}: {exc}",
-            hint="check the option names in the env's documentation",
         ) from None
     except (Error, ValueError, AssertionError, ImportError, AttributeError) as exc:
         raise RlpickError(f"cannot create {name}: {type(exc).__name__}: {exc}") from None
@@ -133,7 +101,7 @@ def check_custom(factory: EnvFactory, name: str) -> tuple[str, ...]:
             hint="fix the env so it follows the Gymnasium API (https://gymnasium.farama.org/api/env/), then run again",
         ) from None
     finally:
-        _close(env)
+        close(env)
     notes: dict[str, None] = {}
     messages = [str(w.message) for w in caught]
     if printed.getvalue().strip():
@@ -179,7 +147,7 @@ def inspect_env(target: EnvTarget, env_kwargs: dict[str, Any] | None) -> tuple[E
             notes=notes,
         )
     finally:
-        _close(env)
+        close(env)
     return factory, info
 
 
@@ -208,12 +176,17 @@ def check_fit(algorithm: Sb3Algorithm, info: EnvInfo, runs_on: Sb3Algorithm) -> 
         )
 
 
+def check_vec_env(name: str) -> str:
+    """``name`` if it is a --vec-env rlpick knows (checkable before SB3 is imported)."""
+    if name not in VEC_ENVS:
+        raise UsageError(f"--vec-env must be one of {', '.join(VEC_ENVS)}, got {name!r}")
+    return name
+
+
 def vec_env_class(name: str) -> Any:
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
-    if name not in VEC_ENVS:
-        raise UsageError(f"--vec-env must be one of {', '.join(VEC_ENVS)}, got {name!r}")
-    return DummyVecEnv if name == "dummy" else SubprocVecEnv
+    return DummyVecEnv if check_vec_env(name) == "dummy" else SubprocVecEnv
 
 
 def make_vec(
@@ -251,8 +224,10 @@ def load_normalization(path: Path, venv: Any) -> Any:
     return env
 
 
-def _close(env: Any) -> None:
-    try:
-        env.close()
-    except Exception:  # closing a broken or half-built env must not hide the real error
-        return
+def close(*envs: Any) -> None:
+    """Close each env; a broken, half-built or dead (Ctrl-C) one must not hide the real error."""
+    for env in envs:
+        try:
+            env.close()
+        except Exception:
+            continue
