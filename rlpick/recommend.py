@@ -16,7 +16,7 @@ from typing import Any
 
 from rlpick.catalog.catalog import Catalog
 from rlpick.catalog.models import Algorithm, RunSpec
-from rlpick.catalog.questions import UNSURE, Question, When
+from rlpick.catalog.questions import UNSURE, Question, When, holds
 from rlpick.catalog.rules import Companion, Match, Preference
 from rlpick.errors import RlpickError, UsageError
 from rlpick.flow import unmet
@@ -301,11 +301,9 @@ class Recommender:
         # scores, but rules nothing out (and gets a caution below).
         aside = {q.id for q in self.catalog.questions if q.id in live and unmet(q, live)}
         constraints = [c for c in rules.constraints if c.applies(live) and not aside & set(c.when)]
-        preferences = [p for p in rules.preferences if _holds(p.when, live)]
+        preferences = [p for p in rules.preferences if holds(p.when, live)]
         cautions = [
-            (c.match, c.text)
-            for c in rules.cautions
-            if c.match is not None and _holds(c.when, live)
+            (c.match, c.text) for c in rules.cautions if c.match is not None and holds(c.when, live)
         ]
 
         items = {a.id: _Scored(a) for a in self.catalog.algorithms}
@@ -399,7 +397,7 @@ class Recommender:
 
     def _spec(self, algorithm: Algorithm, live: Mapping[str, str]) -> RunSpec | None:
         for engine in self.catalog.rules.engines:
-            if _holds(engine.when, live):
+            if holds(engine.when, live):
                 spec = algorithm.run_spec(engine.runner)
                 if spec is not None:
                     return spec
@@ -479,7 +477,7 @@ class Recommender:
                     f"({guess.reason}); your answer was used"
                 )
         for caution in self.catalog.rules.cautions:
-            if caution.match is None and _holds(caution.when, live):
+            if caution.match is None and holds(caution.when, live):
                 found.append(caution.text)
         for question in self.catalog.questions:
             if question.id not in live:
@@ -600,10 +598,6 @@ class _Scored:
         self.reasons: list[Reason] = []
         self.penalties: list[Reason] = []
         self.cautions: list[str] = []
-
-
-def _holds(when: When, live: Mapping[str, str]) -> bool:
-    return all(live.get(qid, UNSURE) in values for qid, values in when.items())
 
 
 def _not_asked(
