@@ -28,7 +28,7 @@ from rlpick.vocabulary import (
 
 #: pydantic reads this on every dataclass below: unknown keys are errors, no coercion of
 #: strings into numbers, and tuples accept YAML lists.
-_STRICT: dict[str, Any] = {"extra": "forbid", "strict": False, "str_strip_whitespace": True}
+STRICT: dict[str, Any] = {"extra": "forbid", "strict": False, "str_strip_whitespace": True}
 
 ID_PATTERN = r"^[a-z][a-z0-9]*(_[a-z0-9]+)*$"
 _ARXIV_PATTERN = r"^\d{4}\.\d{4,5}$"
@@ -61,7 +61,7 @@ def _require_unique(name: str, values: tuple[str, ...]) -> None:
 class Reference:
     """A paper, book or document an entry's facts come from."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     title: Text
     authors: Annotated[tuple[Text, ...], at.MinLen(1)]
     year: Year
@@ -97,7 +97,7 @@ class Reference:
 class Properties:
     """Facts about an algorithm in the shared vocabulary; the recommender's rules read these."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     model_access: ModelAccess
     regimes: Annotated[tuple[Regime, ...], at.MinLen(1)]
     action_spaces: Annotated[tuple[ActionSpace, ...], at.MinLen(1)]
@@ -118,7 +118,7 @@ class Properties:
 class Hyperparameter:
     """A knob worth knowing, with a typical value and what it does."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     name: Text
     typical: Scalar | tuple[Scalar, ...]
     description: Text
@@ -128,7 +128,7 @@ class Hyperparameter:
 class Implementation:
     """Where the algorithm is implemented: a library and the class, import path or file."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     library: Library
     path: Text
     notes: Text | None = None
@@ -142,7 +142,7 @@ class Implementation:
 class Related:
     """A named relation to another entry (``improves_on`` builds the lineage)."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     id: Id
     relation: Relation
     note: Text | None = None
@@ -155,7 +155,7 @@ class Related:
 class RunPreset:
     """Settings for one target (an env id), with where they came from."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     source: Text
     tuned: bool
     values: dict[str, JSON] = field(default_factory=dict)
@@ -165,7 +165,7 @@ class RunPreset:
 class RunSpec:
     """How rlpick runs the algorithm: a runner registry key plus its defaults and presets."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     runner: Id
     defaults: dict[str, JSON] = field(default_factory=dict)
     presets: dict[str, RunPreset] = field(default_factory=dict)
@@ -179,7 +179,7 @@ class RunSpec:
 class Algorithm:
     """One catalog entry: ``catalog/algorithms/<id>.yaml``."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     id: Id
     name: Text
     aliases: tuple[Text, ...] = ()
@@ -230,7 +230,7 @@ class Algorithm:
 class Family:
     """A branch of the taxonomy: ``catalog/families.yaml``."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     id: Id
     name: Text
     description: Text
@@ -238,5 +238,5 @@ class Family:
 
 @frozen(kw_only=True)
 class FamiliesFile:
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     families: Annotated[tuple[Family, ...], at.MinLen(1)]

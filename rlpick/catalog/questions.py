@@ -12,7 +12,7 @@ from collections.abc import Mapping
 from dataclasses import field
 from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 
-from rlpick.catalog.models import check_id
+from rlpick.catalog.models import STRICT, check_id
 from rlpick.records import frozen
 
 if TYPE_CHECKING:  # see rlpick.catalog.constraints
@@ -25,8 +25,6 @@ else:
 
 #: The answer every question accepts: "I don't know", which constrains nothing.
 UNSURE = "unsure"
-
-_STRICT: dict[str, Any] = {"extra": "forbid", "strict": False, "str_strip_whitespace": True}
 
 #: ``When``: conditions on earlier answers, question id -> the values for which it holds.
 #: A question that was not asked (or not answered) counts as ``unsure``.
@@ -41,7 +39,7 @@ def holds(when: Mapping[str, tuple[str, ...]], answers: Mapping[str, str]) -> bo
 class Choice:
     """One answer to a question, in the shared vocabulary (``continuous``, ``offline``)."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     value: Id
     label: Text
     help: Text
@@ -56,7 +54,7 @@ class Choice:
 class Question:
     """A question: asked when ``when`` holds for the answers so far."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     id: Id
     prompt: Text
     help: Text
@@ -104,5 +102,5 @@ class Question:
 
 @frozen(kw_only=True)
 class QuestionsFile:
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     questions: Annotated[tuple[Question, ...], at.MinLen(1)]

@@ -22,7 +22,7 @@ from collections.abc import Mapping
 from dataclasses import field, fields
 from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 
-from rlpick.catalog.models import Algorithm, check_id
+from rlpick.catalog.models import STRICT, Algorithm, check_id
 from rlpick.catalog.questions import When, holds
 from rlpick.records import frozen
 
@@ -41,8 +41,6 @@ from rlpick.vocabulary import (
     StateSpace,
 )
 
-_STRICT: dict[str, Any] = {"extra": "forbid", "strict": False, "str_strip_whitespace": True}
-
 
 def _disjoint(wanted: tuple[str, ...], present: tuple[str, ...]) -> bool:
     return all(value not in present for value in wanted)
@@ -55,7 +53,7 @@ class Match:
     ``all_of`` / ``any_of`` combine nested matches, ``unless`` negates one.
     """
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     ids: tuple[Id, ...] = ()
     families: tuple[Id, ...] = ()
     model_access: tuple[ModelAccess, ...] = ()
@@ -126,7 +124,7 @@ def _check_rule_id(value: str) -> None:
 class Constraint:
     """A hard rule: when ``when`` holds, entries failing ``require`` / matching ``exclude`` are out."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     id: Id
     when: Annotated[When, at.MinLen(1)]
     require: Match | None = None
@@ -152,7 +150,7 @@ class Constraint:
 class Preference:
     """A soft rule: when ``when`` holds, matching entries gain ``weight`` (or a rating's share)."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     id: Id
     when: When = field(default_factory=dict)
     match: Match | None = None
@@ -187,7 +185,7 @@ class Preference:
 class Caution:
     """A warning: about matching entries, or (no ``match``) about the answers themselves."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     id: Id
     when: When = field(default_factory=dict)
     match: Match | None = None
@@ -207,7 +205,7 @@ class Companion:
     ``partner``; ``option`` is the ``rlpick run`` option that passes the partner (``base``).
     """
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     id: Id
     match: Match
     partner: Match | None = None
@@ -222,7 +220,7 @@ class Companion:
 class Engine:
     """When ``when`` holds, run entries that have this runner with ``--engine runner``."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     id: Id
     when: Annotated[When, at.MinLen(1)]
     runner: Id
@@ -240,7 +238,7 @@ class Example:
     entry and whose ``actions`` (if any) is the action space being suggested is used.
     """
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     runner: Id
     match: Match | None = None
     actions: ActionSpace | None = None
@@ -252,7 +250,7 @@ class Example:
 class Rules:
     """``catalog/rules.yaml``."""
 
-    __pydantic_config__: ClassVar[dict[str, Any]] = _STRICT
+    __pydantic_config__: ClassVar[dict[str, Any]] = STRICT
     constraints: tuple[Constraint, ...] = ()
     preferences: tuple[Preference, ...] = ()
     cautions: tuple[Caution, ...] = ()
