@@ -9,7 +9,6 @@ When nothing survives, the closest entries (fewest broken constraints) are offer
 
 from __future__ import annotations
 
-import shlex
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import Any
@@ -18,6 +17,7 @@ from rlpick.catalog.catalog import Catalog
 from rlpick.catalog.models import Algorithm, RunSpec
 from rlpick.catalog.questions import UNSURE, Question, When, holds
 from rlpick.catalog.rules import Companion, Match, Preference
+from rlpick.catalog.views import command_line, default_target
 from rlpick.errors import RlpickError, UsageError
 from rlpick.flow import unmet
 from rlpick.records import frozen
@@ -431,12 +431,7 @@ class Recommender:
             if example.actions is not None and example.actions != kind:
                 continue
             return example.target, example.args
-        target = spec.example or next(iter(spec.presets), None)
-        if target is not None:
-            return target, ()
-        from rlpick.runners import RUNNERS
-
-        return RUNNERS[spec.runner].example_for(spaces), ()
+        return default_target(spec, spaces), ()
 
     def _next_step(
         self, algorithm: Algorithm, live: Mapping[str, str], env: str | None, partner: str | None
@@ -446,11 +441,7 @@ class Recommender:
         if spec is None:
             return NextStep(None, where, partner)
         target, args = self._target(algorithm, spec, live, env, partner)
-        command = " ".join(
-            ["rlpick run", algorithm.id, shlex.quote(target), *map(shlex.quote, args)]
-        )
-        if spec is not algorithm.run[0]:
-            command += f" --engine {spec.runner}"
+        command = command_line(algorithm, spec, target, args)
         companion = self._companion(algorithm)
         if partner is not None and companion is not None and companion.option is not None:
             from rlpick.runners import RUNNERS

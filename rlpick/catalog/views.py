@@ -117,22 +117,32 @@ def lineage(catalog: Catalog, algorithm: Algorithm) -> dict[str, list[str]]:
     return {"improves_on": ancestors, "improved_by": descendants}
 
 
-def run_command(algorithm: Algorithm, spec: RunSpec | None = None) -> str | None:
-    """The exact ``rlpick run`` command for an entry (None when rlpick cannot run it)."""
+def default_target(spec: RunSpec, action_spaces: tuple[str, ...]) -> str:
+    """A run block's usual target: its example, its first preset, else its runner's example."""
+    target = spec.example or next(iter(spec.presets), None)
+    if target:
+        return target
     from rlpick.runners import RUNNERS
 
-    spec = spec or algorithm.run_spec()
-    if spec is None:
-        return None
-    info = RUNNERS[spec.runner]
-    target = spec.example or next(iter(spec.presets), None)
-    target = target or info.example_for(algorithm.properties.action_spaces)
+    return RUNNERS[spec.runner].example_for(action_spaces)
+
+
+def command_line(algorithm: Algorithm, spec: RunSpec, target: str, args: Sequence[str] = ()) -> str:
+    """``rlpick run ID TARGET [ARGS]``, with ``--engine`` unless ``spec`` is the first run block."""
     import shlex
 
-    command = f"rlpick run {algorithm.id} {shlex.quote(target)}"
+    command = " ".join(["rlpick run", algorithm.id, shlex.quote(target), *map(shlex.quote, args)])
     if spec is not algorithm.run[0]:
         command += f" --engine {spec.runner}"
     return command
+
+
+def run_command(algorithm: Algorithm, spec: RunSpec | None = None) -> str | None:
+    """The exact ``rlpick run`` command for an entry (None when rlpick cannot run it)."""
+    spec = spec or algorithm.run_spec()
+    if spec is None:
+        return None
+    return command_line(algorithm, spec, default_target(spec, algorithm.properties.action_spaces))
 
 
 @frozen
