@@ -18,7 +18,7 @@ from rlpick.catalog.models import Algorithm, RunSpec
 from rlpick.catalog.questions import UNSURE, Question, When, holds
 from rlpick.catalog.rules import Companion, Match, Preference
 from rlpick.catalog.views import command_line, default_target
-from rlpick.errors import RlpickError, UsageError
+from rlpick.errors import UsageError
 from rlpick.flow import unmet
 from rlpick.records import frozen
 
@@ -211,11 +211,7 @@ class Recommender:
         self.catalog = catalog
         self._members: dict[int, frozenset[str]] = {}
         self._index = _Index.build(catalog.algorithms)
-        if not self.catalog.questions:
-            raise RlpickError(
-                f"the catalog at {self.catalog.root} has no questions.yaml",
-                hint="use the bundled catalog, or add questions.yaml and rules.yaml to yours",
-            )
+        catalog.require_questions()
 
     # -- matching --------------------------------------------------------------------
     def members(self, match: Match) -> frozenset[str]:

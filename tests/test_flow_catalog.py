@@ -4,6 +4,7 @@ cross-checked against the questions and the entries, and cached without pydantic
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from collections.abc import Callable
@@ -246,3 +247,23 @@ def test_a_cached_catalog_brings_its_flow_without_importing_pydantic(
     assert warm.stdout.split() == ["2", "1", "True"]  # the first load validates
     cached = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True)
     assert cached.stdout.split() == ["2", "1", "False"]
+
+
+def test_a_catalog_without_questions_cannot_ask_or_recommend(
+    flow_catalog: Callable[..., Path],
+) -> None:
+    from typer.testing import CliRunner
+
+    from rlpick.cli import app
+    from rlpick.errors import RlpickError
+    from rlpick.recommend import Recommender
+
+    root = flow_catalog(questions=None, rules=None)
+    catalog = load_catalog(root, use_cache=False)
+    message = f"the catalog at {root} has no questions.yaml"
+    with pytest.raises(RlpickError, match=re.escape(message)):
+        Recommender(catalog)
+    for command in ("questions", "recommend", "ask"):
+        result = CliRunner().invoke(app, ["--catalog", str(root), command])
+        assert result.exit_code == 1, (command, result.output)
+        assert "has no questions.yaml" in result.output, command

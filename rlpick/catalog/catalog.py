@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from rlpick.catalog.models import Algorithm, Family
-from rlpick.errors import NotFoundError, UsageError
+from rlpick.errors import NotFoundError, RlpickError, UsageError
 from rlpick.records import frozen
 
 if TYPE_CHECKING:
@@ -88,6 +88,15 @@ class Catalog:
     @property
     def questions(self) -> tuple[Question, ...]:
         return self.flow.questions
+
+    def require_questions(self) -> tuple[Question, ...]:
+        """The question flow; a RlpickError for a catalog without ``questions.yaml``."""
+        if not self.questions:
+            raise RlpickError(
+                f"the catalog at {self.root} has no questions.yaml",
+                hint="use the bundled catalog, or add questions.yaml and rules.yaml to yours",
+            )
+        return self.questions
 
     @property
     def rules(self) -> Rules:

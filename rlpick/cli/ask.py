@@ -34,11 +34,7 @@ TopOption = Annotated[int, typer.Option("--top", min=1, help="How many recommend
 
 def _catalog() -> Catalog:
     catalog: Catalog = load_catalog()
-    if not catalog.questions:
-        raise RlpickError(
-            f"the catalog at {catalog.root} has no questions.yaml",
-            hint="use the bundled catalog, or add questions.yaml and rules.yaml to yours",
-        )
+    catalog.require_questions()
     return catalog
 
 
