@@ -189,6 +189,16 @@ def test_an_unknown_question_id_lists_the_valid_ones(flow_catalog: Callable[...,
             "catalog/rules.yaml: engines[0].runner: unknown runner 'slurm' (known: exact, bandit, sb3, rllib)",
         ),
         (
+            QUESTIONS,
+            RULES + "examples:\n  - {runner: sb3, match: {ids: [td4]}, target: CartPole-v1}\n",
+            "catalog/rules.yaml: examples[0].match: 'td4' is not a catalog id",
+        ),
+        (
+            QUESTIONS,
+            RULES + "examples:\n  - {runner: slurm, target: CartPole-v1}\n",
+            "catalog/rules.yaml: examples[0].runner: unknown runner 'slurm' (known: exact, bandit, sb3, rllib)",
+        ),
+        (
             None,
             RULES,
             "catalog/rules.yaml: rules need the questions they refer to: add questions.yaml",

@@ -62,14 +62,7 @@ def cross_check(
             )
         problems += _numbers_read_as_text(path, algorithm)
         for i, spec in enumerate(algorithm.run):
-            if spec.runner not in RUNNERS:
-                problems.append(
-                    Problem(
-                        path,
-                        f"run[{i}].runner",
-                        f"unknown runner {spec.runner!r} (known: {', '.join(RUNNERS)})",
-                    )
-                )
+            problems += _unknown_runner(path, f"run[{i}].runner", spec.runner)
 
     years = {a.id: a.year for a in algorithms.values()}
     for path, algorithm in algorithms.items():
@@ -88,6 +81,12 @@ def cross_check(
                     )
                 )
     return problems
+
+
+def _unknown_runner(path: Path, where: str, runner: str) -> list[Problem]:
+    if runner in RUNNERS:
+        return []
+    return [Problem(path, where, f"unknown runner {runner!r} (known: {', '.join(RUNNERS)})")]
 
 
 #: A number in exponent form that YAML 1.1 (PyYAML) reads as a string: no dot (``1e5``) or an
@@ -216,6 +215,7 @@ def check_rules(
         "cautions": rules.cautions,
         "companions": rules.companions,
         "engines": rules.engines,
+        "examples": rules.examples,
     }
     for section, items in sections.items():
         for i, rule in enumerate(items):
@@ -234,12 +234,6 @@ def check_rules(
                                 path, f"{where}.{name}", f"{algorithm_id!r} is not a catalog id"
                             )
                         )
-    for i, example in enumerate(rules.examples):
-        for algorithm_id in dict.fromkeys(example.match.named_ids() if example.match else ()):
-            if algorithm_id not in algorithm_ids:
-                problems.append(
-                    Problem(path, f"examples[{i}].match", f"{algorithm_id!r} is not a catalog id")
-                )
     options = sorted(set().union(*(info.options for info in RUNNERS.values())))
     for i, companion in enumerate(rules.companions):
         if companion.option is not None and companion.option not in options:
@@ -256,12 +250,5 @@ def check_rules(
         ("env_runners", list(rules.env_runners)),
     ):
         for i, runner in enumerate(runners):
-            if runner not in RUNNERS:
-                problems.append(
-                    Problem(
-                        path,
-                        f"{section}[{i}].runner",
-                        f"unknown runner {runner!r} (known: {', '.join(RUNNERS)})",
-                    )
-                )
+            problems += _unknown_runner(path, f"{section}[{i}].runner", runner)
     return problems
