@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import pickle
 import re
-from collections.abc import Iterable
 from dataclasses import field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -205,22 +204,22 @@ def _text_words(text: str) -> set[str]:
 
 def _score(algorithm: Algorithm, phrase: str, words: list[str]) -> tuple[float, tuple[str, ...]]:
     names = [" ".join(_WORD.findall(n.lower())) for n in algorithm.names]
-    fields: list[tuple[str, float, Iterable[str]]] = [
+    fields: list[tuple[str, float, list[str]]] = [
         ("name", 10.0, names),
         ("summary", 3.0, [algorithm.summary.lower()]),
         ("properties", 3.0, [f.replace("_", " ") for f in algorithm.properties.flags]),
         ("description", 1.5, [algorithm.description.lower()]),
     ]
-    flags = [f.replace("_", " ") for f in algorithm.properties.flags]
     score = 0.0
     matched: list[str] = []
+    seen: set[str] = set()  # every word of every field
     if phrase in names or normalise(phrase) in {normalise(n) for n in names}:
         score += 50.0
         matched.append("name")
     for label, weight, texts in fields:
-        texts = list(texts)
         joined = " ".join(" ".join(_WORD.findall(t)) for t in texts)
         found = _text_words(joined)
+        seen |= found
         present = [w for w in words if w in found]
         if not present:
             continue
@@ -230,9 +229,6 @@ def _score(algorithm: Algorithm, phrase: str, words: list[str]) -> tuple[float, 
         score += field_score
         if label not in matched:
             matched.append(label)
-    if score and not all(
-        w in _text_words(" ".join([*names, algorithm.summary, algorithm.description, *flags]))
-        for w in words
-    ):
+    if score and not all(w in seen for w in words):
         score *= 0.5
     return score, tuple(matched)
