@@ -118,11 +118,10 @@ def algorithm_view(algorithm: Algorithm, catalog: Catalog, console: Console) -> 
     _section(console, "References", refs)
     _related(algorithm, catalog, console)
     console.print()
-    command = run_command(a)
     for spec in a.run:
         if spec.note:
             console.print(f"[dim]{escape(spec.runner)} runner: {escape(spec.note)}[/]")
-    if command:
+    if a.run:
         console.print(
             "[bold]Run it:[/] "
             + " | ".join(f"[green]{escape(run_command(a, s) or '')}[/]" for s in a.run)
