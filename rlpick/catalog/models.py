@@ -26,8 +26,8 @@ from rlpick.vocabulary import (
     StateSpace,
 )
 
-#: pydantic reads this on every dataclass below: unknown keys are errors, no coercion of
-#: strings into numbers, and tuples accept YAML lists.
+#: pydantic reads this on every schema dataclass: unknown keys are errors, and lax mode lets
+#: tuples accept YAML lists (it also turns numeric strings such as "2017" into numbers).
 STRICT: dict[str, Any] = {"extra": "forbid", "strict": False, "str_strip_whitespace": True}
 
 ID_PATTERN = r"^[a-z][a-z0-9]*(_[a-z0-9]+)*$"
