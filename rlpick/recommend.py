@@ -9,16 +9,16 @@ When nothing survives, the closest entries (fewest broken constraints) are offer
 
 from __future__ import annotations
 
-import shlex
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import Any
 
 from rlpick.catalog.catalog import Catalog
 from rlpick.catalog.models import Algorithm, RunSpec
-from rlpick.catalog.questions import UNSURE, Question, When
+from rlpick.catalog.questions import UNSURE, Question, When, holds
 from rlpick.catalog.rules import Companion, Match, Preference
-from rlpick.errors import RlpickError, UsageError
+from rlpick.catalog.views import command_line, default_target
+from rlpick.errors import UsageError
 from rlpick.flow import unmet
 from rlpick.records import frozen
 
@@ -211,11 +211,7 @@ class Recommender:
         self.catalog = catalog
         self._members: dict[int, frozenset[str]] = {}
         self._index = _Index.build(catalog.algorithms)
-        if not self.catalog.questions:
-            raise RlpickError(
-                f"the catalog at {self.catalog.root} has no questions.yaml",
-                hint="use the bundled catalog, or add questions.yaml and rules.yaml to yours",
-            )
+        catalog.require_questions()
 
     # -- matching --------------------------------------------------------------------
     def members(self, match: Match) -> frozenset[str]:
@@ -301,11 +297,9 @@ class Recommender:
         # scores, but rules nothing out (and gets a caution below).
         aside = {q.id for q in self.catalog.questions if q.id in live and unmet(q, live)}
         constraints = [c for c in rules.constraints if c.applies(live) and not aside & set(c.when)]
-        preferences = [p for p in rules.preferences if _holds(p.when, live)]
+        preferences = [p for p in rules.preferences if holds(p.when, live)]
         cautions = [
-            (c.match, c.text)
-            for c in rules.cautions
-            if c.match is not None and _holds(c.when, live)
+            (c.match, c.text) for c in rules.cautions if c.match is not None and holds(c.when, live)
         ]
 
         items = {a.id: _Scored(a) for a in self.catalog.algorithms}
@@ -399,7 +393,7 @@ class Recommender:
 
     def _spec(self, algorithm: Algorithm, live: Mapping[str, str]) -> RunSpec | None:
         for engine in self.catalog.rules.engines:
-            if _holds(engine.when, live):
+            if holds(engine.when, live):
                 spec = algorithm.run_spec(engine.runner)
                 if spec is not None:
                     return spec
@@ -433,12 +427,7 @@ class Recommender:
             if example.actions is not None and example.actions != kind:
                 continue
             return example.target, example.args
-        target = spec.example or next(iter(spec.presets), None)
-        if target is not None:
-            return target, ()
-        from rlpick.runners import RUNNERS
-
-        return RUNNERS[spec.runner].example_for(spaces), ()
+        return default_target(spec, spaces), ()
 
     def _next_step(
         self, algorithm: Algorithm, live: Mapping[str, str], env: str | None, partner: str | None
@@ -448,11 +437,7 @@ class Recommender:
         if spec is None:
             return NextStep(None, where, partner)
         target, args = self._target(algorithm, spec, live, env, partner)
-        command = " ".join(
-            ["rlpick run", algorithm.id, shlex.quote(target), *map(shlex.quote, args)]
-        )
-        if spec is not algorithm.run[0]:
-            command += f" --engine {spec.runner}"
+        command = command_line(algorithm, spec, target, args)
         companion = self._companion(algorithm)
         if partner is not None and companion is not None and companion.option is not None:
             from rlpick.runners import RUNNERS
@@ -479,7 +464,7 @@ class Recommender:
                     f"({guess.reason}); your answer was used"
                 )
         for caution in self.catalog.rules.cautions:
-            if caution.match is None and _holds(caution.when, live):
+            if caution.match is None and holds(caution.when, live):
                 found.append(caution.text)
         for question in self.catalog.questions:
             if question.id not in live:
@@ -600,10 +585,6 @@ class _Scored:
         self.reasons: list[Reason] = []
         self.penalties: list[Reason] = []
         self.cautions: list[str] = []
-
-
-def _holds(when: When, live: Mapping[str, str]) -> bool:
-    return all(live.get(qid, UNSURE) in values for qid, values in when.items())
 
 
 def _not_asked(

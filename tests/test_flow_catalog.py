@@ -4,6 +4,7 @@ cross-checked against the questions and the entries, and cached without pydantic
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from collections.abc import Callable
@@ -188,6 +189,16 @@ def test_an_unknown_question_id_lists_the_valid_ones(flow_catalog: Callable[...,
             "catalog/rules.yaml: engines[0].runner: unknown runner 'slurm' (known: exact, bandit, sb3, rllib)",
         ),
         (
+            QUESTIONS,
+            RULES + "examples:\n  - {runner: sb3, match: {ids: [td4]}, target: CartPole-v1}\n",
+            "catalog/rules.yaml: examples[0].match: 'td4' is not a catalog id",
+        ),
+        (
+            QUESTIONS,
+            RULES + "examples:\n  - {runner: slurm, target: CartPole-v1}\n",
+            "catalog/rules.yaml: examples[0].runner: unknown runner 'slurm' (known: exact, bandit, sb3, rllib)",
+        ),
+        (
             None,
             RULES,
             "catalog/rules.yaml: rules need the questions they refer to: add questions.yaml",
@@ -246,3 +257,23 @@ def test_a_cached_catalog_brings_its_flow_without_importing_pydantic(
     assert warm.stdout.split() == ["2", "1", "True"]  # the first load validates
     cached = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True)
     assert cached.stdout.split() == ["2", "1", "False"]
+
+
+def test_a_catalog_without_questions_cannot_ask_or_recommend(
+    flow_catalog: Callable[..., Path],
+) -> None:
+    from typer.testing import CliRunner
+
+    from rlpick.cli import app
+    from rlpick.errors import RlpickError
+    from rlpick.recommend import Recommender
+
+    root = flow_catalog(questions=None, rules=None)
+    catalog = load_catalog(root, use_cache=False)
+    message = f"the catalog at {root} has no questions.yaml"
+    with pytest.raises(RlpickError, match=re.escape(message)):
+        Recommender(catalog)
+    for command in ("questions", "recommend", "ask"):
+        result = CliRunner().invoke(app, ["--catalog", str(root), command])
+        assert result.exit_code == 1, (command, result.output)
+        assert "has no questions.yaml" in result.output, command
