@@ -440,10 +440,10 @@ class Recommender:
         command = command_line(algorithm, spec, target, args)
         companion = self._companion(algorithm)
         if partner is not None and companion is not None and companion.option is not None:
-            from rlpick.runners import RUNNERS
+            from rlpick.runners import RUNNERS, flag
 
             if RUNNERS[spec.runner].accepts(companion.option):
-                command += f" --{companion.option.replace('_', '-')} {partner}"
+                command += f" {flag(companion.option)} {partner}"
         return NextStep(command, where, partner)
 
     def _answer_cautions(

@@ -25,6 +25,7 @@ import yaml
 from rlpick.envs import EnvFactory, EnvTarget, resolve
 from rlpick.errors import RlpickError, UsageError
 from rlpick.runners import RunRequest
+from rlpick.runners import flag as option_flag
 from rlpick.runs import next_run_dir
 from rlpick.sb3 import algorithms as algos
 from rlpick.sb3.envs import (
@@ -131,8 +132,7 @@ def run(request: RunRequest) -> Sb3Result:
 def _int_option(request: RunRequest, name: str, minimum: int) -> int | None:
     value = request.option(name)
     if value is not None and value < minimum:
-        flag = "--" + name.replace("_", "-")
-        raise UsageError(f"{flag} must be at least {minimum}, got {value}")
+        raise UsageError(f"{option_flag(name)} must be at least {minimum}, got {value}")
     return None if value is None else int(value)
 
 
