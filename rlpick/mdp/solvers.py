@@ -511,7 +511,7 @@ def policy_iteration(
     V: FloatArray | None = None
     converged = False
     iterations = 0
-    while iterations < max_iter:
+    while True:
         iterations += 1
         op, r = _policy_operator(mdp, policy, None)
         V = _solve_policy(op, r, g, V)
@@ -522,8 +522,10 @@ def policy_iteration(
         if not better.any():
             converged = True
             break
-    assert V is not None
-    cert = _certify(bellman(V), V, g)
+        if iterations >= max_iter:
+            break
+    # q is the Bellman sweep of the last V (improvement leaves both alone): certify from it.
+    cert = _certify(q, V, g)
     return cert.solution(
         "policy_iteration",
         iterations=iterations,
