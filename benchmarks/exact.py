@@ -38,6 +38,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from rlpick.mdp import make_mdp, policy_iteration, value_iteration
 from rlpick.mdp.generate import random_sparse
+from rlpick.mdp.model import expected_reward
 from rlpick.mdp.solvers import _Bellman
 
 GAMMA = 0.95
@@ -118,7 +119,7 @@ def vs_pymdptoolbox(quick: bool) -> None:
             np.random.seed(S)  # the generators draw from numpy's global state
             P, R = mdptb_example.forest(S) if kind.endswith("forest") else mdptb_example.rand(S, A)
             P = np.asarray(P)
-            R = np.asarray(R) if R.ndim == 2 else np.einsum("ast,ast->sa", P, R)
+            R = np.asarray(R) if R.ndim == 2 else expected_reward(P, R)
         else:
             model = random_sparse(S, A, 5, rng, GAMMA)
             R = model.R

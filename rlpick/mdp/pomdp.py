@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from rlpick.errors import RlpickError
-from rlpick.mdp.model import TabularMDP, check_dense_fits, make_mdp
+from rlpick.mdp.model import TabularMDP, check_dense_fits, expected_reward, make_mdp
 
 _PREAMBLE = ("discount", "values", "states", "actions", "observations")
 _KEYWORDS = {*_PREAMBLE, "start", "T", "O", "R"}
@@ -219,7 +219,7 @@ def load_pomdp_solve(path: Path, gamma: float) -> TabularMDP:
                     R3[np.ix_([a], s_idx, n_idx)] = sign * nums[0]
                 else:
                     R3[np.ix_([a], s_idx, range(S))] = sign * np.asarray(nums)
-    R = np.einsum("ast,ast->sa", T, R3)
+    R = expected_reward(T, R3)
     g = gamma if discount is None else discount
     return make_mdp(
         T,
