@@ -37,7 +37,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from rlpick.mdp import make_mdp, policy_iteration, value_iteration
-from rlpick.mdp.generate import random_sparse
+from rlpick.mdp.generate import random_dense_arrays, random_sparse
 from rlpick.mdp.model import expected_reward
 from rlpick.mdp.solvers import _Bellman
 
@@ -85,12 +85,6 @@ def table(title: str, header: list[str], rows: list[list[str]]) -> None:
         print("| " + " | ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) + " |")
 
 
-def dense_random(S: int, A: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-    P = rng.random((A, S, S))
-    P /= P.sum(axis=2, keepdims=True)
-    return P, rng.random((S, A))
-
-
 def vs_pymdptoolbox(quick: bool) -> None:
     try:
         import mdptoolbox.example as mdptb_example
@@ -114,7 +108,7 @@ def vs_pymdptoolbox(quick: bool) -> None:
     A = 4
     for kind, S in cases:
         if kind == "dense":
-            P, R = dense_random(S, A, rng)
+            P, R = random_dense_arrays(S, A, rng)
         elif kind.startswith("mdptoolbox"):
             np.random.seed(S)  # the generators draw from numpy's global state
             P, R = mdptb_example.forest(S) if kind.endswith("forest") else mdptb_example.rand(S, A)
@@ -181,7 +175,7 @@ def dense_floor(quick: bool) -> None:
     for kind in ("dense", "dense, 5 successors"):
         for S in sizes:
             if kind == "dense":
-                P, R = dense_random(S, A, rng)
+                P, R = random_dense_arrays(S, A, rng)
             else:
                 model = random_sparse(S, A, 5, rng, GAMMA)
                 P, R = model.P.toarray().reshape(A, S, S), model.R
@@ -220,7 +214,7 @@ def dense_floor(quick: bool) -> None:
 def sweep_bandwidth(quick: bool) -> None:
     S, A = (2500, 4) if quick else (5000, 4)
     rng = np.random.default_rng(1)
-    P, R = dense_random(S, A, rng)
+    P, R = random_dense_arrays(S, A, rng)
     mdp = make_mdp(P, R, GAMMA)
     P2 = mdp.stacked
     x = rng.random(S)

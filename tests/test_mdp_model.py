@@ -17,7 +17,13 @@ import rlpick.mdp.solvers
 from rlpick.errors import RlpickError, UsageError
 from rlpick.mdp import make_mdp, policy_iteration, value_iteration
 from rlpick.mdp.files import load
-from rlpick.mdp.generate import from_spec, parse_spec, random_sparse
+from rlpick.mdp.generate import (
+    from_spec,
+    parse_spec,
+    random_dense,
+    random_dense_arrays,
+    random_sparse,
+)
 from rlpick.mdp.model import TabularMDP, dense_limit_bytes
 
 TWO_STATE_V = np.array([42.44186046511628, 36.04651162790698])
@@ -247,6 +253,14 @@ def test_random_sparse_model_has_k_distinct_successors_and_is_reproducible() -> 
     assert np.array_equal(a.P.data, b.P.data) and np.array_equal(a.R, b.R)
     dense = from_spec("random:states=30,actions=2,seed=1,gamma=0.5")
     assert not dense.sparse and dense.gamma == 0.5 and dense.P.shape == (2, 30, 30)
+
+
+def test_random_dense_is_built_from_random_dense_arrays() -> None:
+    P, R = random_dense_arrays(30, 2, np.random.default_rng(6))
+    assert P.shape == (2, 30, 30) and R.shape == (30, 2)
+    assert np.allclose(P.sum(axis=2), 1.0) and P.min() > 0
+    model = random_dense(30, 2, np.random.default_rng(6))
+    assert np.array_equal(model.P, P) and np.array_equal(model.R, R)
 
 
 # -- .npz ----------------------------------------------------------------------------------

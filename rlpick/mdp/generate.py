@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from rlpick.errors import UsageError
-from rlpick.mdp.model import TabularMDP, check_dense_fits, make_mdp
+from rlpick.mdp.model import FloatArray, TabularMDP, check_dense_fits, make_mdp
 
 PREFIX = "random:"
 EXAMPLE = "random:states=500,actions=4,successors=5,seed=0"
@@ -57,14 +57,22 @@ def parse_spec(text: str) -> dict[str, float]:
     return fields
 
 
+def random_dense_arrays(
+    n_states: int, n_actions: int, rng: np.random.Generator
+) -> tuple[FloatArray, FloatArray]:
+    """P (A, S, S), every P(. | s, a) a random point of the simplex (uniform weights,
+    normalised), and R (S, A) uniform in [0, 1): the arrays random_dense builds its model from."""
+    P = rng.random((n_actions, n_states, n_states))
+    P /= P.sum(axis=2, keepdims=True)
+    return P, rng.random((n_states, n_actions))
+
+
 def random_dense(
     n_states: int, n_actions: int, rng: np.random.Generator, gamma: float = 0.95
 ) -> TabularMDP:
-    """Every P(. | s, a) a random point of the simplex (uniform weights, normalised)."""
+    """Every P(. | s, a) a random point of the simplex (see random_dense_arrays)."""
     check_dense_fits(n_actions, n_states, "random model")
-    P = rng.random((n_actions, n_states, n_states))
-    P /= P.sum(axis=2, keepdims=True)
-    R = rng.random((n_states, n_actions))
+    P, R = random_dense_arrays(n_states, n_actions, rng)
     return make_mdp(P, R, gamma, name=f"random-{n_states}x{n_actions}")
 
 
