@@ -212,6 +212,16 @@ def test_gamma_one_without_a_horizon_is_refused() -> None:
     assert backward_induction(mdp, 5).converged
 
 
+@pytest.mark.parametrize("gamma", [-0.1, 1.5, float("nan")])
+def test_a_gamma_outside_0_1_is_refused_by_every_solver(gamma: float) -> None:
+    mdp = two_state_example()
+    for solver in SOLVERS:
+        with pytest.raises(UsageError, match=r"gamma must be in \[0, 1\]"):
+            solver(mdp, gamma=gamma)
+    with pytest.raises(UsageError, match=r"gamma must be in \[0, 1\]"):
+        backward_induction(mdp, 5, gamma=gamma)
+
+
 def test_iteration_cap_is_reported_not_hidden() -> None:
     sol = value_iteration(two_state_example(), epsilon=1e-12, max_iter=3)
     assert sol.iterations == 3 and not sol.converged

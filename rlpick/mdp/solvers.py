@@ -144,10 +144,17 @@ def _csr_kernel() -> Any:
         return None
 
 
-def _gamma(mdp: TabularMDP, gamma: float | None, algorithm: str) -> float:
+def _discount(mdp: TabularMDP, gamma: float | None) -> float:
+    """The discount to use: ``gamma`` when given, else the model's; in [0, 1]."""
     g = mdp.gamma if gamma is None else float(gamma)
     if not 0.0 <= g <= 1.0:
         raise UsageError(f"gamma must be in [0, 1], got {g}")
+    return g
+
+
+def _gamma(mdp: TabularMDP, gamma: float | None, algorithm: str) -> float:
+    """_discount, and below 1 (what an infinite horizon needs)."""
+    g = _discount(mdp, gamma)
     if g >= 1.0:
         raise UsageError(
             f"{algorithm} needs gamma < 1 for an infinite horizon (got gamma = {g:g})",
@@ -609,9 +616,7 @@ def backward_induction(
     Returns V with shape (T+1, S) (V[t] = optimal return with T - t steps to go) and the
     time-dependent policy with shape (T, S). gamma = 1 is allowed here.
     """
-    g = mdp.gamma if gamma is None else float(gamma)
-    if not 0.0 <= g <= 1.0:
-        raise UsageError(f"gamma must be in [0, 1], got {g}")
+    g = _discount(mdp, gamma)
     if horizon < 1:
         raise UsageError(f"the horizon must be >= 1, got {horizon}", hint="e.g. --horizon 100")
     t0 = time.perf_counter()
