@@ -112,7 +112,8 @@ class _LazyProgress:
         self.bar: Any = None
         self.task: Any = None
 
-    def update(self, completed: float, info: str = "") -> None:
+    def update(self, completed: float, residual: float | None = None) -> None:
+        """Called once per iteration: it formats nothing until the bar is showing."""
         if self.bar is None:
             if time.perf_counter() - self.t0 < _PROGRESS_DELAY_S:
                 return
@@ -135,6 +136,7 @@ class _LazyProgress:
             )
             self.bar.start()
             self.task = self.bar.add_task(self.description, total=self.total, info="")
+        info = "" if residual is None else f"residual {residual:.3g}"
         self.bar.update(self.task, completed=completed, info=info)
 
     def close(self) -> None:
@@ -327,8 +329,7 @@ def run(request: RunRequest) -> ExactResult:
                 f"the env's time limit is {mdp.time_limit} steps; the roll-out stops at the earlier of the two"
             )
 
-        total = horizon if horizon is not None else None
-        bar = _LazyProgress(console, f"{algorithm}", total)
+        bar = _LazyProgress(console, algorithm, horizon)
         try:
             solution = _solve(
                 kind,
@@ -336,7 +337,7 @@ def run(request: RunRequest) -> ExactResult:
                 options,
                 hyper,
                 horizon,
-                lambda it, res: bar.update(it, f"residual {res:.3g}" if horizon is None else ""),
+                lambda it, res: bar.update(it, res if horizon is None else None),
             )
         finally:
             bar.close()
@@ -360,7 +361,7 @@ def run(request: RunRequest) -> ExactResult:
                     solution.policy,
                     episodes=episodes,
                     seed=seed,
-                    progress=lambda n: rbar.update(n),
+                    progress=rbar.update,
                 )
             finally:
                 rbar.close()
