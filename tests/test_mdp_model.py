@@ -76,6 +76,11 @@ def test_shapes_must_agree() -> None:
         make_mdp(csr_array(np.eye(3)), R2, 0.9)
     with pytest.raises(RlpickError, match="rewards must be finite"):
         make_mdp(P2, np.array([[1.0, np.inf], [0.0, 0.0]]), 0.9)
+    with pytest.raises(RlpickError, match=r"R must have shape \(S, A\)"):
+        make_mdp(P2, np.zeros(2), 0.9)
+    # No states at all: a clear error, not a division by zero in the default start.
+    with pytest.raises(RlpickError, match="at least one state and one action"):
+        make_mdp(np.zeros((2, 0, 0)), np.zeros((0, 2)), 0.9)
 
 
 def test_gamma_range() -> None:

@@ -223,26 +223,12 @@ def validate(
     A dense P is read from memory once (see _scan_dense); what that pass computed besides
     the checks is returned (None for a sparse P).
     """
-    if R.ndim != 2:
-        raise RlpickError(f"{where}: R must have shape (S, A), got shape {R.shape}")
-    n_states, n_actions = R.shape
-    if n_states < 1 or n_actions < 1:
-        raise RlpickError(f"{where}: the model needs at least one state and one action")
+    n_states, _ = _model_size(R, where)
+    _check_p_shape(P, R, where)
     done = None
     if isinstance(P, np.ndarray):
-        if P.shape != (n_actions, n_states, n_states):
-            raise RlpickError(
-                f"{where}: P must have shape (A, S, S) = ({n_actions}, {n_states}, {n_states}) "
-                f"to match R {R.shape}, got {P.shape}",
-                hint="P[a, s, s'] is the probability of s' after action a in state s; R[s, a]",
-            )
         done = _scan_dense(P, R, where=where, state_names=state_names, action_names=action_names)
     else:
-        if P.shape != (n_actions * n_states, n_states):
-            raise RlpickError(
-                f"{where}: sparse P must have shape (A*S, S) = ({n_actions * n_states}, "
-                f"{n_states}), got {P.shape}"
-            )
         data = P.data
         if data.size and not np.min(data) >= 0:
             negative = ~(data >= 0)
@@ -265,6 +251,33 @@ def validate(
             + _problem_rows("reward", rows, R[bad_s, bad_a], n_states, state_names, action_names)
         )
     return done
+
+
+def _model_size(R: FloatArray, where: str) -> tuple[int, int]:
+    """(S, A) from R, which must be a non-empty (S, A) array."""
+    if R.ndim != 2:
+        raise RlpickError(f"{where}: R must have shape (S, A), got shape {R.shape}")
+    n_states, n_actions = R.shape
+    if n_states < 1 or n_actions < 1:
+        raise RlpickError(f"{where}: the model needs at least one state and one action")
+    return n_states, n_actions
+
+
+def _check_p_shape(P: Any, R: FloatArray, where: str) -> None:
+    """P is (A, S, S) dense or (A*S, S) sparse for the S and A of R."""
+    n_states, n_actions = R.shape
+    if isinstance(P, np.ndarray):
+        if P.shape != (n_actions, n_states, n_states):
+            raise RlpickError(
+                f"{where}: P must have shape (A, S, S) = ({n_actions}, {n_states}, {n_states}) "
+                f"to match R {R.shape}, got {P.shape}",
+                hint="P[a, s, s'] is the probability of s' after action a in state s; R[s, a]",
+            )
+    elif P.shape != (n_actions * n_states, n_states):
+        raise RlpickError(
+            f"{where}: sparse P must have shape (A*S, S) = ({n_actions * n_states}, "
+            f"{n_states}), got {P.shape}"
+        )
 
 
 def _check_sums(
@@ -451,9 +464,7 @@ def make_mdp(
     R = np.asarray(R, dtype=np.float64)
     P = to_csr(P) if issparse(P) else np.ascontiguousarray(P, dtype=np.float64)
     check_gamma(float(gamma))
-    if R.ndim != 2:
-        raise RlpickError(f"{where}: R must have shape (S, A), got shape {R.shape}")
-    n_states, n_actions = R.shape
+    n_states, n_actions = _model_size(R, where)
     if state_names is not None and len(state_names) != n_states:
         raise RlpickError(f"{where}: {len(state_names)} state names for {n_states} states")
     if action_names is not None and len(action_names) != n_actions:
@@ -474,10 +485,8 @@ def make_mdp(
                 f"{where}: the start distribution must have {n_states} non-negative "
                 "probabilities summing to 1"
             )
-    if (isinstance(P, np.ndarray) and P.shape == (n_actions, n_states, n_states)) or (
-        not isinstance(P, np.ndarray) and P.shape == (n_actions * n_states, n_states)
-    ):
-        P, R = _absorb_terminals(P, R, term)
+    _check_p_shape(P, R, where)
+    P, R = _absorb_terminals(P, R, term)
     done = validate(P, R, where=where, state_names=state_names, action_names=action_names)
     return TabularMDP(
         P=P,
