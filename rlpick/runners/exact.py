@@ -29,14 +29,14 @@ if TYPE_CHECKING:
     from rlpick.mdp.rollout import Rollout
     from rlpick.mdp.solvers import Solution
 
-#: Catalog id -> (solver kind, hyperparameters it accepts).
-ALGORITHMS: dict[str, tuple[str, frozenset[str]]] = {
-    "value_iteration": ("value_iteration", frozenset()),
-    "gauss_seidel_value_iteration": ("gauss_seidel_value_iteration", frozenset()),
-    "policy_iteration": ("policy_iteration", frozenset()),
-    "modified_policy_iteration": ("modified_policy_iteration", frozenset({"m"})),
-    "backward_induction": ("backward_induction", frozenset()),
-    "linear_programming": ("linear_programming", frozenset()),
+#: Catalog id (also the solver's name) -> the hyperparameters it accepts.
+ALGORITHMS: dict[str, frozenset[str]] = {
+    "value_iteration": frozenset(),
+    "gauss_seidel_value_iteration": frozenset(),
+    "policy_iteration": frozenset(),
+    "modified_policy_iteration": frozenset({"m"}),
+    "backward_induction": frozenset(),
+    "linear_programming": frozenset(),
 }
 _USES_EPSILON = {"value_iteration", "gauss_seidel_value_iteration", "modified_policy_iteration"}
 _USES_MAX_ITER = _USES_EPSILON | {"policy_iteration"}
@@ -155,9 +155,9 @@ def _merged(request: RunRequest) -> tuple[dict[str, Any], dict[str, Any], set[st
 
 
 def _check_applicable(
-    algorithm: str, kind: str, given: set[str], hyper: Mapping[str, Any], is_env: bool
+    algorithm: str, given: set[str], hyper: Mapping[str, Any], is_env: bool
 ) -> None:
-    allowed = ALGORITHMS[algorithm][1]
+    allowed = ALGORITHMS[algorithm]
     stray = sorted(set(hyper) - allowed)
     if stray:
         raise UsageError(
@@ -168,13 +168,13 @@ def _check_applicable(
                 else f"{algorithm} takes no --hyperparam; see --gamma, --epsilon, --max-iter"
             ),
         )
-    if "epsilon" in given and kind not in _USES_EPSILON:
+    if "epsilon" in given and algorithm not in _USES_EPSILON:
         raise UsageError(
             f"--epsilon does not apply to {algorithm}: it solves exactly, not to a tolerance"
         )
-    if "max_iter" in given and kind not in _USES_MAX_ITER:
+    if "max_iter" in given and algorithm not in _USES_MAX_ITER:
         raise UsageError(f"--max-iter does not apply to {algorithm}")
-    if "horizon" in given and kind not in _TAKES_HORIZON:
+    if "horizon" in given and algorithm not in _TAKES_HORIZON:
         raise UsageError(
             f"{algorithm} solves the infinite-horizon problem; --horizon does not apply",
             hint="for a finite horizon use backward_induction (or value_iteration --horizon T)",
@@ -232,7 +232,7 @@ def load_target(
 
 
 def _solve(
-    kind: str,
+    algorithm: str,
     mdp: TabularMDP,
     options: Mapping[str, Any],
     hyper: Mapping[str, Any],
@@ -245,15 +245,15 @@ def _solve(
     max_iter = int(options["max_iter"])
     if horizon is not None:
         return solvers.backward_induction(mdp, horizon, progress=progress)
-    if kind == "value_iteration":
+    if algorithm == "value_iteration":
         return solvers.value_iteration(mdp, epsilon=epsilon, max_iter=max_iter, progress=progress)
-    if kind == "gauss_seidel_value_iteration":
+    if algorithm == "gauss_seidel_value_iteration":
         return solvers.gauss_seidel_value_iteration(
             mdp, epsilon=epsilon, max_iter=max_iter, progress=progress
         )
-    if kind == "policy_iteration":
+    if algorithm == "policy_iteration":
         return solvers.policy_iteration(mdp, max_iter=max_iter, progress=progress)
-    if kind == "modified_policy_iteration":
+    if algorithm == "modified_policy_iteration":
         m = hyper.get("m", 10)
         if isinstance(m, bool) or not isinstance(m, int):
             raise UsageError(f"m must be a whole number, got {m!r}", hint="e.g. -p m=10")
@@ -263,11 +263,13 @@ def _solve(
     return solvers.linear_programming(mdp)
 
 
-def _horizon(kind: str, options: Mapping[str, Any], given: set[str], mdp: TabularMDP) -> int | None:
+def _horizon(
+    algorithm: str, options: Mapping[str, Any], given: set[str], mdp: TabularMDP
+) -> int | None:
     """The finite horizon, when there is one: the user's, else the env's time limit, else the default."""
     if "horizon" in given:
         return _positive_int(options["horizon"], "--horizon")
-    if kind != "backward_induction":
+    if algorithm != "backward_induction":
         return None
     if mdp.time_limit:
         return int(mdp.time_limit)
@@ -291,13 +293,12 @@ def run(request: RunRequest) -> ExactResult:
             f"the exact runner has no solver for {algorithm}",
             hint="exact solvers: " + ", ".join(ALGORITHMS),
         )
-    kind = ALGORITHMS[algorithm][0]
     options, hyper, given = _merged(request)
     target = request.target
     from rlpick.mdp import files
 
     is_env = not (_is_random(target) or files.looks_like_file(target))
-    _check_applicable(algorithm, kind, given, hyper, is_env)
+    _check_applicable(algorithm, given, hyper, is_env)
     episodes = int(options["episodes"])
     if episodes < 0:
         raise UsageError(f"--episodes must be >= 0, got {episodes}")
@@ -314,13 +315,13 @@ def run(request: RunRequest) -> ExactResult:
         mdp = mdp.with_gamma(float(options["gamma"]))
     convert_s = time.perf_counter() - t0
     try:
-        horizon = _horizon(kind, options, given, mdp)
+        horizon = _horizon(algorithm, options, given, mdp)
         notes = list(mdp.notes)
-        if horizon is not None and kind == "value_iteration":
+        if horizon is not None and algorithm == "value_iteration":
             notes.append(
                 f"with --horizon {horizon}, value iteration is {horizon} steps of backward induction"
             )
-        if kind == "gauss_seidel_value_iteration" and mdp.n_states > 50_000:
+        if algorithm == "gauss_seidel_value_iteration" and mdp.n_states > 50_000:
             notes.append(
                 "Gauss-Seidel sweeps loop over states in Python; value_iteration is much faster here"
             )
@@ -332,7 +333,7 @@ def run(request: RunRequest) -> ExactResult:
         bar = _LazyProgress(console, algorithm, horizon)
         try:
             solution = _solve(
-                kind,
+                algorithm,
                 mdp,
                 options,
                 hyper,
