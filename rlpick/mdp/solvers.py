@@ -80,7 +80,6 @@ class _Bellman:
     FOLD_GAMMA_MAX_NNZ = 1 << 20
 
     def __init__(self, mdp: TabularMDP, gamma: float) -> None:
-        self.mdp = mdp
         self.gamma = gamma
         self.S = mdp.n_states
         self.A = mdp.n_actions
