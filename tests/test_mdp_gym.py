@@ -81,10 +81,31 @@ def test_taxi_delivered_states_go_through_an_end_state() -> None:
     # Delivered states are also entered without termination (from other delivered states),
     # so terminating drop-offs go to one extra absorbing state.
     assert mdp.n_states == 501 and mdp.state_names is not None and mdp.state_names[-1] == "end"
+    assert mdp.state_names[0] == "(0,0) p:R d:R"  # the decoded names, then 'end'
     assert mdp.terminal.tolist().count(True) == 1 and mdp.terminal[500]
     assert mdp.R.max() == pytest.approx(20.0)
     sol = policy_iteration(mdp)
     assert sol.converged
+
+
+class _LeakyEnv:
+    """Two states: state 1 is entered by a terminating and by a non-terminating transition."""
+
+    def __init__(self) -> None:
+        self.unwrapped = self
+        self.spec = None
+        self.action_space = gymnasium.spaces.Discrete(2)
+        self.P = {
+            0: {0: [(1.0, 1, 1.0, True)], 1: [(1.0, 1, 0.0, False)]},
+            1: {0: [(1.0, 1, 0.0, False)], 1: [(1.0, 0, 0.0, False)]},
+        }
+
+
+def test_an_end_state_without_decoded_names_is_numbered() -> None:
+    mdp = from_env(_LeakyEnv(), 0.9)
+    assert mdp.state_names == ("0", "1", "end")
+    assert mdp.terminal.tolist() == [False, False, True]
+    assert mdp.P[0 * 3 + 0].toarray().ravel().tolist() == [0.0, 0.0, 1.0]
 
 
 def test_env_kwargs_reach_the_env() -> None:

@@ -82,7 +82,7 @@ def from_env(env: Any, gamma: float, *, name: str | None = None) -> TabularMDP:
         if time_limit
         else []
     )
-    state_names: tuple[str, ...] | None = None
+    state_names = _state_names(base, n_states)
     if leaks.any():
         # Some terminal-looking state is also entered without termination: send every
         # terminating transition to one extra absorbing state instead.
@@ -91,13 +91,9 @@ def from_env(env: Any, gamma: float, *, name: str | None = None) -> TabularMDP:
         col_arr = np.where(end_arr, n_states, col_arr)
         row_arr = (row_arr // n_states) * (n_states + 1) + row_arr % n_states
         R = np.vstack([R, np.zeros((1, n_actions))])
+        state_names = (*(state_names or map(str, range(n_states))), "end")
         n_states += 1
-        state_names = (*map(str, range(n_states - 1)), "end")
         notes.append("terminating transitions go to an extra absorbing state 'end'")
-    if state_names is None:
-        state_names = _state_names(base, n_states)
-    elif (decoded := _state_names(base, n_states - 1)) is not None:
-        state_names = (*decoded, "end")
     if getattr(base, "fickle_passenger", False):
         notes.append(
             "fickle_passenger acts inside step(), not in P: the solution ignores it, and the "
