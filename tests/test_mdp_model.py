@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import doctest
 import json
+import subprocess
+import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -81,6 +83,24 @@ def test_shapes_must_agree() -> None:
     # No states at all: a clear error, not a division by zero in the default start.
     with pytest.raises(RlpickError, match="at least one state and one action"):
         make_mdp(np.zeros((2, 0, 0)), np.zeros((0, 2)), 0.9)
+
+
+def test_a_dense_model_is_built_and_solved_without_importing_scipy_sparse() -> None:
+    # scipy.sparse costs some 0.2 s to import; a dense model has no use for it.
+    probe = (
+        "import sys; from rlpick.mdp import make_mdp, policy_iteration, value_iteration; "
+        f"m = make_mdp({P2.tolist()}, {R2.tolist()}, 0.9); value_iteration(m); "
+        "policy_iteration(m); print('scipy.sparse' in sys.modules)"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", probe],
+        cwd=Path(__file__).resolve().parents[1],
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=120,
+    )
+    assert out.stdout.strip() == "False"
 
 
 def test_gamma_range() -> None:

@@ -17,6 +17,7 @@ Only numpy is imported here; scipy is imported inside the functions that need it
 from __future__ import annotations
 
 import os
+import sys
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -442,6 +443,13 @@ def to_csr(P: Any) -> Any:
     return out
 
 
+def _is_sparse(P: Any) -> bool:
+    """Whether P is a scipy sparse matrix or array. Until something has imported
+    scipy.sparse, nothing can be one, so a dense model never pays for that import."""
+    sparse = sys.modules.get("scipy.sparse")
+    return sparse is not None and bool(sparse.issparse(P))
+
+
 def make_mdp(
     P: Any,
     R: Any,
@@ -459,10 +467,8 @@ def make_mdp(
 ) -> TabularMDP:
     """Validate and build a TabularMDP. ``P`` is (A, S, S) dense or sparse (A*S, S)."""
     where = where or name
-    from scipy.sparse import issparse
-
     R = np.asarray(R, dtype=np.float64)
-    P = to_csr(P) if issparse(P) else np.ascontiguousarray(P, dtype=np.float64)
+    P = to_csr(P) if _is_sparse(P) else np.ascontiguousarray(P, dtype=np.float64)
     check_gamma(float(gamma))
     n_states, n_actions = _model_size(R, where)
     if state_names is not None and len(state_names) != n_states:
