@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import doctest
 import json
+import subprocess
+import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -17,7 +19,13 @@ import rlpick.mdp.solvers
 from rlpick.errors import RlpickError, UsageError
 from rlpick.mdp import make_mdp, policy_iteration, value_iteration
 from rlpick.mdp.files import load
-from rlpick.mdp.generate import from_spec, parse_spec, random_sparse
+from rlpick.mdp.generate import (
+    from_spec,
+    parse_spec,
+    random_dense,
+    random_dense_arrays,
+    random_sparse,
+)
 from rlpick.mdp.model import TabularMDP, dense_limit_bytes
 
 TWO_STATE_V = np.array([42.44186046511628, 36.04651162790698])
@@ -70,6 +78,29 @@ def test_shapes_must_agree() -> None:
         make_mdp(csr_array(np.eye(3)), R2, 0.9)
     with pytest.raises(RlpickError, match="rewards must be finite"):
         make_mdp(P2, np.array([[1.0, np.inf], [0.0, 0.0]]), 0.9)
+    with pytest.raises(RlpickError, match=r"R must have shape \(S, A\)"):
+        make_mdp(P2, np.zeros(2), 0.9)
+    # No states at all: a clear error, not a division by zero in the default start.
+    with pytest.raises(RlpickError, match="at least one state and one action"):
+        make_mdp(np.zeros((2, 0, 0)), np.zeros((0, 2)), 0.9)
+
+
+def test_a_dense_model_is_built_and_solved_without_importing_scipy_sparse() -> None:
+    # scipy.sparse costs some 0.2 s to import; a dense model has no use for it.
+    probe = (
+        "import sys; from rlpick.mdp import make_mdp, policy_iteration, value_iteration; "
+        f"m = make_mdp({P2.tolist()}, {R2.tolist()}, 0.9); value_iteration(m); "
+        "policy_iteration(m); print('scipy.sparse' in sys.modules)"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", probe],
+        cwd=Path(__file__).resolve().parents[1],
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=120,
+    )
+    assert out.stdout.strip() == "False"
 
 
 def test_gamma_range() -> None:
@@ -247,6 +278,14 @@ def test_random_sparse_model_has_k_distinct_successors_and_is_reproducible() -> 
     assert np.array_equal(a.P.data, b.P.data) and np.array_equal(a.R, b.R)
     dense = from_spec("random:states=30,actions=2,seed=1,gamma=0.5")
     assert not dense.sparse and dense.gamma == 0.5 and dense.P.shape == (2, 30, 30)
+
+
+def test_random_dense_is_built_from_random_dense_arrays() -> None:
+    P, R = random_dense_arrays(30, 2, np.random.default_rng(6))
+    assert P.shape == (2, 30, 30) and R.shape == (30, 2)
+    assert np.allclose(P.sum(axis=2), 1.0) and P.min() > 0
+    model = random_dense(30, 2, np.random.default_rng(6))
+    assert np.array_equal(model.P, P) and np.array_equal(model.R, R)
 
 
 # -- .npz ----------------------------------------------------------------------------------

@@ -80,7 +80,6 @@ class _Bellman:
     FOLD_GAMMA_MAX_NNZ = 1 << 20
 
     def __init__(self, mdp: TabularMDP, gamma: float) -> None:
-        self.mdp = mdp
         self.gamma = gamma
         self.S = mdp.n_states
         self.A = mdp.n_actions
@@ -144,10 +143,17 @@ def _csr_kernel() -> Any:
         return None
 
 
-def _gamma(mdp: TabularMDP, gamma: float | None, algorithm: str) -> float:
+def _discount(mdp: TabularMDP, gamma: float | None) -> float:
+    """The discount to use: ``gamma`` when given, else the model's; in [0, 1]."""
     g = mdp.gamma if gamma is None else float(gamma)
     if not 0.0 <= g <= 1.0:
         raise UsageError(f"gamma must be in [0, 1], got {g}")
+    return g
+
+
+def _gamma(mdp: TabularMDP, gamma: float | None, algorithm: str) -> float:
+    """_discount, and below 1 (what an infinite horizon needs)."""
+    g = _discount(mdp, gamma)
     if g >= 1.0:
         raise UsageError(
             f"{algorithm} needs gamma < 1 for an infinite horizon (got gamma = {g:g})",
@@ -511,7 +517,7 @@ def policy_iteration(
     V: FloatArray | None = None
     converged = False
     iterations = 0
-    while iterations < max_iter:
+    while True:
         iterations += 1
         op, r = _policy_operator(mdp, policy, None)
         V = _solve_policy(op, r, g, V)
@@ -522,8 +528,10 @@ def policy_iteration(
         if not better.any():
             converged = True
             break
-    assert V is not None
-    cert = _certify(bellman(V), V, g)
+        if iterations >= max_iter:
+            break
+    # q is the Bellman sweep of the last V (improvement leaves both alone): certify from it.
+    cert = _certify(q, V, g)
     return cert.solution(
         "policy_iteration",
         iterations=iterations,
@@ -607,9 +615,7 @@ def backward_induction(
     Returns V with shape (T+1, S) (V[t] = optimal return with T - t steps to go) and the
     time-dependent policy with shape (T, S). gamma = 1 is allowed here.
     """
-    g = mdp.gamma if gamma is None else float(gamma)
-    if not 0.0 <= g <= 1.0:
-        raise UsageError(f"gamma must be in [0, 1], got {g}")
+    g = _discount(mdp, gamma)
     if horizon < 1:
         raise UsageError(f"the horizon must be >= 1, got {horizon}", hint="e.g. --horizon 100")
     t0 = time.perf_counter()
