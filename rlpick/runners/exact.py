@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from rlpick.errors import UsageError
-from rlpick.runners import RunRequest
+from rlpick.runners import RunRequest, flag
 from rlpick.runs import next_run_dir, write_json
 
 if TYPE_CHECKING:
@@ -182,9 +182,8 @@ def _check_applicable(
     if not is_env:
         for name in ("episodes", "env_kwargs"):
             if name in given:
-                flag = "--" + name.replace("_", "-")
                 raise UsageError(
-                    f"{flag} applies to gymnasium envs only (the roll-out check), not to MDP files "
+                    f"{flag(name)} applies to gymnasium envs only (the roll-out check), not to MDP files "
                     "or random: models"
                 )
 
