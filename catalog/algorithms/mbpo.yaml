@@ -81,3 +81,29 @@ related:
   - id: redq
     relation: alternative_to
     note: Matches MBPO's sample efficiency model-free, by updating the critic many times per step.
+run:
+  - runner: sb3
+    note: >-
+      SB3's SAC trained on real and imagined transitions: a replay buffer that mixes them in
+      real_ratio and a callback that refits rlpick's dynamics ensemble and branches model
+      rollouts (rlpick.backends.sb3.mbpo). Model settings default to the paper's (appendix C);
+      SAC's are SB3's, with the paper's 20 policy updates per env step.
+    defaults:
+      n_timesteps: 20000
+      policy: MlpPolicy
+      learning_starts: 5000
+      train_freq: 1
+      gradient_steps: 20
+    presets:
+      Pendulum-v1:
+        source: >-
+          rlpick default, not tuned: the paper has no Pendulum. SAC's Zoo learning rate
+          (1.0e-3), a 400-step warm-up, 1-step rollouts and a rollout batch sized for a CPU.
+        tuned: false
+        values:
+          n_timesteps: 5000
+          learning_rate: 1.0e-3
+          learning_starts: 400
+          gradient_steps: 20
+          rollout_schedule: [1, 1, 1, 1]
+          rollout_batch_size: 20000

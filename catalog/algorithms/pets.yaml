@@ -81,3 +81,21 @@ related:
   - id: td_mpc
     relation: alternative_to
     note: Plans in a learned latent space with a value function at the horizon's end.
+run:
+  - runner: mbrl
+    note: >-
+      rlpick's PETS: CEM planning with TS-inf trajectory sampling through the same
+      probabilistic ensemble MBPO uses (rlpick.mbrl). The reward of imagined steps is rlpick's
+      formula for the standard envs when it has one (as in the paper), else learned.
+    defaults:
+      timesteps: 3000
+    presets:
+      Pendulum-v1:
+        source: >-
+          rlpick default, not tuned: planner and model sizes chosen to plan a step well under
+          0.1 s on one CPU core (the paper has no Pendulum; horizon 15 as in mbrl-lib's
+          Pendulum example).
+        tuned: false
+        values:
+          timesteps: 2000
+          eval_freq: 200

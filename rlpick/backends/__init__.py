@@ -29,6 +29,7 @@ BACKENDS: dict[str, str] = {
     "tianshou": "rlpick.backends.tianshou",
     "imitation": "rlpick.backends.imitation",
     "marl": "rlpick.backends.marl",
+    "mbrl": "rlpick.backends.mbrl",
 }
 
 #: Top-level ``rlpick`` commands that backends add -> the backends that add to them (a

@@ -165,6 +165,31 @@ EVAL_EPISODES = Option("eval_episodes", "int", "Episodes per evaluation.", ge=1)
 EARLY_STOP = Option(
     "early_stop", "bool", "Stop at the env's reward threshold.", default=True, default_text="on"
 )
+#: Model-based RL (mbpo on sb3, pets on mbrl): where the model's reward and termination come
+#: from, and the model-free run drawn beside it.
+MODEL_PANEL = "Model-based RL (mbpo, pets)"
+MODEL_REWARD = Option(
+    "reward",
+    "str",
+    "Model-based RL: the reward in imagined steps: learned (by the ensemble), known (rlpick's "
+    "formula for a standard env) or module:function (obs, action, next_obs) -> reward.",
+    panel=MODEL_PANEL,
+    default_text="pets: known when rlpick has the env's formula; mbpo: learned",
+)
+MODEL_TERMINATION = Option(
+    "termination",
+    "str",
+    "Model-based RL: when an imagined episode ends: known, learned (a classifier), never, or "
+    "module:function (obs, action, next_obs) -> bool.",
+    panel=MODEL_PANEL,
+    default_text="known when rlpick has the env's rule, else learned",
+)
+BASELINE = Option(
+    "baseline",
+    "str",
+    "Also train this algorithm on the same task and draw it beside: a model-free one (sac) "
+    "for mbpo and pets, an unconstrained one (ppo) for safe RL.",
+)
 #: Names every backend accepts without declaring them.
 COMMON_OPTIONS = frozenset({"json", "plot", "log_folder", "seed"})
 

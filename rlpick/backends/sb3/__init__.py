@@ -7,6 +7,7 @@
 * ``training``: the callbacks (progress, periodic evaluation, early stop);
 * ``report``: the run folder's files, ``result.json`` and ``learning_curve.png``;
 * ``safe``: the constrained algorithms' part of a run (cost limit, multiplier, costs);
+* ``mbpo``: MBPO's part of a run (SAC on real and imagined data from a dynamics ensemble);
 * ``runner``: plan and train; ``render``: the terminal view; ``commands``: ``rlpick eval``.
 
 This package (the declarations below), ``algorithms`` and ``hyperparams`` import no SB3,
@@ -16,11 +17,14 @@ torch or gymnasium; everything heavy is imported inside functions.
 from __future__ import annotations
 
 from rlpick.backends.api import (
+    BASELINE,
     EARLY_STOP,
     ENV_KWARGS,
     EVAL_EPISODES,
     EVAL_FREQ,
     HYPERPARAM,
+    MODEL_REWARD,
+    MODEL_TERMINATION,
     TIMESTEPS,
     Backend,
     Command,
@@ -70,12 +74,9 @@ BACKEND = Backend(
             "cost >= 0, for envs without info['cost'].",
             panel=SAFE_PANEL,
         ),
-        Option(
-            "baseline",
-            "str",
-            "Safe RL: also train this unconstrained algorithm (ppo) and draw it beside.",
-            panel=SAFE_PANEL,
-        ),
+        BASELINE,
+        MODEL_REWARD,
+        MODEL_TERMINATION,
         HYPERPARAM,
         ENV_KWARGS,
         *COMPARE_OPTIONS,

@@ -35,6 +35,8 @@ class Sb3Algorithm:
     goal_relabelling: bool = False
     #: Safe RL: the Lagrange multiplier rule ("gradient" or "pid"); None = unconstrained.
     safety: str | None = None
+    #: MBPO: trained on real and model-generated transitions (rlpick.backends.sb3.mbpo).
+    model_based: bool = False
 
     @property
     def class_name(self) -> str:
@@ -75,6 +77,10 @@ ALGORITHMS: dict[str, Sb3Algorithm] = {
         Sb3Algorithm("pid_lagrangian", "stable_baselines3.PPO", _ALL, on_policy=True, safety="pid"),
         Sb3Algorithm(
             "trpo_lagrangian", "sb3_contrib.TRPO", _ALL, on_policy=True, safety="gradient"
+        ),
+        # MBPO: SAC on real and imagined data from a dynamics ensemble (rlpick.mbrl).
+        Sb3Algorithm(
+            "mbpo", "stable_baselines3.SAC", (CONTINUOUS,), on_policy=False, model_based=True
         ),
         # HER is a replay buffer under an off-policy algorithm (--base); the class is the base's.
         Sb3Algorithm(
@@ -135,5 +141,5 @@ def runnable_for(kind: SpaceKind) -> list[str]:
     return [
         a.id
         for a in ALGORITHMS.values()
-        if a.supports(kind) and not a.goal_relabelling and a.safety is None
+        if a.supports(kind) and not a.goal_relabelling and a.safety is None and not a.model_based
     ]

@@ -23,7 +23,7 @@ import difflib
 import inspect
 import re
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from rlpick.errors import RlpickError, UsageError
@@ -121,6 +121,23 @@ class Config:
         return Config(tuple(sorted(settings, key=lambda s: s.key)))
 
 
+def split_keys(
+    layers: Sequence[Layer], keys: Iterable[str]
+) -> tuple[list[Layer], dict[str, tuple[Any, str]]]:
+    """The layers without ``keys`` (a part of the run that is not the SB3 class's, such as
+    safety or MBPO's model), and those keys' values with the layer they came from."""
+    keys = frozenset(keys)
+    stripped, found = [], {}
+    for layer in layers:
+        found.update(
+            {k: (v, layer.where or layer.source) for k, v in layer.values.items() if k in keys}
+        )
+        stripped.append(
+            replace(layer, values={k: v for k, v in layer.values.items() if k not in keys})
+        )
+    return stripped, found
+
+
 def constructor_defaults(cls: Any) -> dict[str, Any]:
     """The SB3 class's keyword arguments and their defaults (what 'SB3 default' means)."""
     params = inspect.signature(cls.__init__).parameters
@@ -173,8 +190,11 @@ def resolve(
     *,
     class_name: str,
     fixed: Mapping[str, Any] | None = None,
+    elsewhere: Iterable[str] = (),
 ) -> Config:
-    """Merge the layers over the class's defaults; ``fixed`` keys are rlpick's and locked."""
+    """Merge the layers over the class's defaults; ``fixed`` keys are rlpick's and locked.
+    ``elsewhere``: keys another part of the run takes (MBPO's model), offered as
+    corrections for a misspelt key."""
     fixed = dict(fixed or {})
     defaults = constructor_defaults(cls)
     valid = (set(defaults) | set(RUN_KEYS)) - set(fixed)
@@ -185,7 +205,7 @@ def resolve(
             if key in fixed:
                 raise _fail(layer, f"{key} is set by rlpick for this run and cannot be changed")
             if key not in valid:
-                raise _unknown_key(key, valid, layer, class_name)
+                raise _unknown_key(key, valid | set(elsewhere), layer, class_name)
             merged[key] = Setting(key, _checked(key, value, layer), layer.source)
     merged.update({k: Setting(k, v, RLPICK) for k, v in fixed.items()})
     return Config(tuple(merged[k] for k in sorted(merged)))

@@ -99,6 +99,7 @@ def render(result: Sb3Result, console: Console) -> None:
     else:
         rows.append(("preset", "none (untuned defaults)"))
     rows += _safe_rows(result.safe)
+    rows += model_rows(result.model_based, result.algorithm)
     rows.append(("run folder", str(result.run_dir)))
     for what, value in rows:
         table.add_row(what, escape(value))
@@ -143,6 +144,47 @@ def _safe_rows(safe: dict[str, Any] | None) -> list[tuple[str, str]]:
                 f"({other['run_dir']})",
             )
         )
+    return rows
+
+
+def model_rows(model: dict[str, Any] | None, algorithm: str) -> list[tuple[str, str]]:
+    """A model-based run's lines: where imagined rewards and endings came from, the model's
+    last validation loss, and what the model bought beside the baseline."""
+    if model is None:
+        return []
+    rows = [
+        ("imagined rewards", model["reward"]["source"]),
+        ("imagined endings", model["termination"]["source"]),
+    ]
+    rounds = model["model_rounds"]
+    if rounds:
+        last = rounds[-1]
+        rows.append(
+            (
+                "dynamics model",
+                f"{len(rounds)} refits; last holdout MSE {last['holdout_mse']:.4g} on "
+                f"{last['real_transitions']:,} real transitions",
+            )
+        )
+    other = model.get("baseline")
+    if other is not None:
+        best = "-" if other["best_eval"] is None else f"{other['best_eval']['mean']:.2f}"
+        rows.append(
+            (
+                f"baseline {other['algorithm']}",
+                f"best evaluation {best}, {other['time_s']:.1f} s ({other['run_dir']})",
+            )
+        )
+    found = model.get("sample_efficiency")
+    if found is not None:
+        mine, theirs = found["steps"], found["baseline_steps"]
+        text = f"return {found['target_return']:.1f}: {algorithm} at {mine:,} steps, "
+        text += f"{other['algorithm'] if other else 'baseline'} at " + (
+            "never" if theirs is None else f"{theirs:,} steps"
+        )
+        if found["fewer_steps_factor"] is not None:
+            text += f" ({found['fewer_steps_factor']:.1f}x fewer samples)"
+        rows.append(("sample efficiency", text))
     return rows
 
 

@@ -28,6 +28,7 @@ from rlpick.runs import safe_name, to_jsonable, write_json
 
 RESULT_FILE = "result.json"
 CURVE_FILE = "learning_curve.png"
+MODEL_LOSS_FILE = "model_loss.png"
 
 
 @dataclass(frozen=True)
@@ -132,6 +133,8 @@ class Sb3Result:
     notes: tuple[str, ...] = ()
     #: Safe RL runs: costs, the limit and the multiplier (``backends.sb3.safe.summary``).
     safe: dict[str, Any] | None = None
+    #: MBPO runs: the model's settings, its refits and the baseline (``model_summary``).
+    model_based: dict[str, Any] | None = None
 
     @property
     def status(self) -> Status:
@@ -182,6 +185,7 @@ class Sb3Result:
             },
             "notes": list(self.notes),
             **self._safe_json(),
+            **({} if self.model_based is None else {"model_based": self.model_based}),
         }
 
     def _safe_json(self) -> dict[str, Any]:
@@ -299,6 +303,75 @@ def training_episodes(files: RunFiles) -> tuple[list[int], list[float]]:
         total += length
         steps.append(total)
     return steps, [r for _, _, r in episodes]
+
+
+def model_summary(
+    plan: Any, log: Any, result: Sb3Result, baseline: Sb3Result | None
+) -> dict[str, Any]:
+    """The model part of an MBPO run's ``result.json``: settings, sources, every refit (with
+    the model's validation loss) and, beside a baseline, the sample-efficiency comparison."""
+    from rlpick.mbrl.efficiency import compare
+
+    other = efficiency = None
+    if baseline is not None:
+        other = {
+            "algorithm": baseline.algorithm,
+            "run_dir": str(baseline.run_dir),
+            "final_eval": None if baseline.final_eval is None else baseline.final_eval.to_json(),
+            "best_eval": None if baseline.best_eval is None else baseline.best_eval.to_json(),
+            "time_s": baseline.time_s,
+            "evaluations": [
+                {"timesteps": p.timesteps, "mean": p.mean, "std": p.std}
+                for p in baseline.evaluations
+            ],
+        }
+        efficiency = compare(
+            [(p.timesteps, p.mean) for p in result.evaluations],
+            [(p.timesteps, p.mean) for p in baseline.evaluations],
+        )
+    return {
+        **plan.to_json(),
+        "model_rounds": [r.to_json() for r in log.rounds],
+        "baseline": other,
+        "sample_efficiency": efficiency,
+    }
+
+
+def plot_model_run(files: RunFiles, result: Sb3Result, baseline: Sb3Result | None) -> Path:
+    """The learning curve with the baseline's on the same axes (env steps), and the model's
+    validation loss per refit (``model_loss.png``)."""
+    from rlpick.plots import learning_curve, line_plot
+
+    summary = result.model_based or {}
+    rounds = summary.get("model_rounds") or []
+    if rounds:
+        line_plot(
+            files.run_dir / MODEL_LOSS_FILE,
+            f"{result.algorithm} on {result.env}: dynamics model",
+            x=[r["timesteps"] for r in rounds],
+            series={"holdout MSE (elites)": [r["holdout_mse"] for r in rounds]},
+            xlabel="env steps",
+            ylabel="validation loss",
+            log_y=True,
+        )
+    others = []
+    if baseline is not None:
+        others.append(
+            (
+                f"{baseline.algorithm} (model-free)",
+                [(p.timesteps, p.mean, p.std) for p in baseline.evaluations],
+            )
+        )
+    title = f"{result.algorithm} on {result.env} (seed {result.seed})"
+    return learning_curve(
+        files.curve,
+        title + (" - interrupted" if result.interrupted else ""),
+        episodes=training_episodes(files),
+        evaluations=[(p.timesteps, p.mean, p.std) for p in result.evaluations],
+        threshold=result.reward_threshold,
+        others=others,
+        label=f"{result.algorithm} evaluation",
+    )
 
 
 def plot_learning_curve(files: RunFiles, result: Sb3Result) -> Path:

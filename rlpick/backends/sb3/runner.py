@@ -24,7 +24,9 @@ import yaml
 
 from rlpick.backends.api import Reporter, RunRequest
 from rlpick.backends.sb3 import algorithms as algos
+from rlpick.backends.sb3 import mbpo
 from rlpick.backends.sb3 import safe as safety
+from rlpick.backends.sb3.baseline import baseline_options, baseline_request
 from rlpick.backends.sb3.envs import (
     EnvInfo,
     check_fit,
@@ -72,6 +74,7 @@ from rlpick.errors import RlpickError, UsageError
 from rlpick.runs import next_run_dir
 
 if TYPE_CHECKING:
+    from rlpick.backends.sb3.mbpo import ModelPlan
     from rlpick.backends.sb3.safe import SafePlan
     from rlpick.catalog import RunPreset
 
@@ -106,6 +109,7 @@ class Plan:
     reproduce: str
     notes: tuple[str, ...]
     safe: SafePlan | None = None
+    model: ModelPlan | None = None
 
     @property
     def budget(self) -> int:
@@ -169,8 +173,18 @@ def plan(request: RunRequest) -> Plan:
     safe, layers = safety.plan_safety(algorithm, request, factory, env.name, layers)
     if safe is not None:
         factory = replace(factory, cost=safe.cost)
-    fixed = {"replay_buffer_class": "HerReplayBuffer"} if algorithm.goal_relabelling else None
-    config = resolve_config(cls, layers, class_name=runs_on.class_name, fixed=fixed)
+    model, layers = mbpo.plan_model(algorithm, request, env.env_id or env.name, layers)
+    fixed = None
+    if algorithm.goal_relabelling:
+        fixed = {"replay_buffer_class": "HerReplayBuffer"}
+    elif model is not None:
+        fixed = {"replay_buffer_class": "MixedReplayBuffer", "replay_buffer_kwargs": None}
+    elsewhere = mbpo.MODEL_KEYS if model is not None else ()
+    config = resolve_config(
+        cls, layers, class_name=runs_on.class_name, fixed=fixed, elsewhere=elsewhere
+    )
+    if model is not None:
+        mbpo.check_model_config(config.values())
     if env.dict_observations and config["policy"] == "MlpPolicy" and config.source("policy") != CLI:
         config = config.with_value("policy", "MultiInputPolicy", f"{RLPICK} (Dict observations)")
     to_sb3(config, env.action_shape)  # structured values checked now, not after the folder exists
@@ -197,6 +211,7 @@ def plan(request: RunRequest) -> Plan:
     early_stop = bool(request.option("early_stop", True))
 
     notes = list(env.notes) + list(safe.notes if safe is not None else ())
+    notes += list(model.notes if model is not None else ())
     if preset is None:
         notes.append(
             f"no preset for {env.name} in {entry}: catalog defaults over SB3's defaults (untuned)"
@@ -237,6 +252,14 @@ def plan(request: RunRequest) -> Plan:
                     f"baseline {chosen} uses {algorithm.id}'s {runs_on.class_name} settings"
                 )
             safe = replace(safe, baseline=plan(baseline))
+    if model is not None and request.option("baseline") is not None:
+        chosen = mbpo.check_baseline(str(request.option("baseline")), env.action_kind)
+        args["baseline"] = chosen
+        sibling = baseline_request(request, chosen, baseline_options(request, budget, 1))
+        model = replace(model, baseline=plan(sibling))
+        notes.append(f"baseline {chosen}: its own preset, the same budget and evaluations")
+    if model is not None:
+        args.update(reward=request.option("reward"), termination=request.option("termination"))
     return Plan(
         algorithm=algorithm,
         runs_on=runs_on,
@@ -259,6 +282,7 @@ def plan(request: RunRequest) -> Plan:
         reproduce=reproduce_command(request, seed),
         notes=tuple(notes),
         safe=safe,
+        model=model,
     )
 
 
@@ -285,6 +309,8 @@ def reproduce_command(request: RunRequest, seed: int) -> str:
         "cost_limit": "--cost-limit",
         "cost": "--cost",
         "baseline": "--baseline",
+        "reward": "--reward",
+        "termination": "--termination",
     }
     for name, flag in flags.items():
         if request.option(name) is not None:
@@ -328,6 +354,11 @@ def _build_model(plan: Plan, venv: Any) -> Any:
         from stable_baselines3 import HerReplayBuffer
 
         kwargs["replay_buffer_class"] = HerReplayBuffer
+    if plan.model is not None:
+        from rlpick.backends.sb3.model_training import MixedReplayBuffer, buffer_kwargs
+
+        kwargs["replay_buffer_class"] = MixedReplayBuffer
+        kwargs["replay_buffer_kwargs"] = buffer_kwargs(plan.model)
     try:
         return cls(plan.policy, venv, seed=plan.seed, device=plan.device, verbose=0, **kwargs)
     except (TypeError, ValueError, AssertionError, KeyError) as exc:
@@ -384,6 +415,13 @@ def run(plan: Plan, reporter: Reporter) -> Sb3Result:
             costs = safety.Tracking.start(plan.safe, eval_venv)
             if costs is not None:
                 callbacks.append(costs.callback)
+            modelling = None
+            if plan.model is not None:
+                from rlpick.backends.sb3.model_training import ModelLog, model_callback
+
+                model_log = ModelLog()
+                modelling = model_callback(plan.model, model_log, progress, plan.seed)
+                callbacks.append(modelling)
             interrupted = False
             try:
                 model.learn(plan.budget, callback=callbacks, progress_bar=False)
@@ -400,6 +438,8 @@ def run(plan: Plan, reporter: Reporter) -> Sb3Result:
             model.save(str(files.model))
             if costs is not None:
                 safety.save_critic(costs.callback, run_dir)
+            if modelling is not None:
+                modelling.save(run_dir)
             normalizer = model.get_vec_normalize_env()
             if normalizer is not None:
                 normalizer.save(str(files.vecnormalize))
@@ -423,6 +463,10 @@ def run(plan: Plan, reporter: Reporter) -> Sb3Result:
         )
         baseline = run(plan.safe.baseline, reporter)
         interrupted = baseline.interrupted
+    if plan.model is not None and plan.model.baseline is not None and not interrupted:
+        reporter.info(f"baseline: {plan.model.baseline.algorithm.id} on the same task, model-free")
+        baseline = run(plan.model.baseline, reporter)
+        interrupted = baseline.interrupted
     result = _result(
         plan,
         files,
@@ -438,6 +482,12 @@ def run(plan: Plan, reporter: Reporter) -> Sb3Result:
         summary = costs.summary(plan.safe, points, plan.eval_episodes, final, baseline)
         result = replace(result, safe=summary)
         safety.plot(files.curve, result.to_json(), None if baseline is None else baseline.to_json())
+    elif modelling is not None and plan.model is not None:
+        from rlpick.backends.sb3.report import model_summary, plot_model_run
+
+        summary = model_summary(plan.model, model_log, result, baseline)
+        result = replace(result, model_based=summary)
+        plot_model_run(files, result, baseline)
     else:
         plot_learning_curve(files, result)
     result = replace(result, files=tuple(sorted({*files.existing(), RESULT_FILE})))

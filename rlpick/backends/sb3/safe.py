@@ -17,7 +17,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from rlpick.backends.sb3 import algorithms as algos
-from rlpick.backends.sb3.hyperparams import Layer
+from rlpick.backends.sb3.baseline import baseline_options
+from rlpick.backends.sb3.baseline import baseline_request as sibling_request
+from rlpick.backends.sb3.hyperparams import Layer, split_keys
 from rlpick.errors import UsageError
 from rlpick.safe.multipliers import PARAMETERS
 
@@ -63,15 +65,7 @@ class SafePlan:
 
 def split_layers(layers: Sequence[Layer]) -> tuple[list[Layer], dict[str, tuple[Any, str]]]:
     """The layers without the safety keys, and those keys' values with their source."""
-    stripped, found = [], {}
-    for layer in layers:
-        found.update(
-            {k: (v, layer.where or layer.source) for k, v in layer.values.items() if k in SAFE_KEYS}
-        )
-        stripped.append(
-            replace(layer, values={k: v for k, v in layer.values.items() if k not in SAFE_KEYS})
-        )
-    return stripped, found
+    return split_keys(layers, SAFE_KEYS)
 
 
 def wants_safety(algorithm: algos.Sb3Algorithm, request: RunRequest) -> bool:
@@ -93,10 +87,12 @@ def plan_safety(
     exists); ``factory`` is the env constructor without costs."""
     stripped, found = split_layers(layers)
     if not wants_safety(algorithm, request):
-        if request.option("baseline") is not None:
+        if request.option("baseline") is not None and not algorithm.model_based:
             raise UsageError(
-                f"--baseline applies to the constrained algorithms, not to {algorithm.id}",
-                hint="for example: rlpick run ppo_lagrangian rlpick/SafeNavigation-v0 --baseline ppo",
+                f"--baseline applies to the constrained and the model-based algorithms, "
+                f"not to {algorithm.id}",
+                hint="for example: rlpick run ppo_lagrangian rlpick/SafeNavigation-v0 "
+                "--baseline ppo, or rlpick run mbpo Pendulum-v1 --baseline sac",
             )
         return None, list(layers)  # a safety key in -p stays and is refused as unknown
     if not algorithm.on_policy:
@@ -184,16 +180,6 @@ def check_baseline(name: str, action_kind: str) -> str:
             hint="choose one of: " + ", ".join(fitting),
         )
     return chosen
-
-
-def baseline_options(request: RunRequest, budget: int, n_envs: int) -> dict[str, Any]:
-    """The options of the baseline run: same env, seed, budget, evaluation and costs."""
-    keep = ("env_kwargs", "eval_freq", "eval_episodes", "vec_env", "device", "cost")
-    options = {k: request.option(k) for k in keep if request.option(k) is not None}
-    options["timesteps"] = budget
-    options["n_envs"] = n_envs
-    options["early_stop"] = False
-    return options
 
 
 # -- training ----------------------------------------------------------------------------
@@ -345,15 +331,11 @@ def baseline_request(
     """The request of the unconstrained run beside a constrained one. ``same_class``: the
     constrained run's hyperparameters, when the baseline is the same SB3 class (so the two
     runs differ by the constraint alone)."""
-    algorithm = request.catalog.get(chosen)
-    spec = algorithm.run_spec("sb3")
-    if spec is None:
-        raise UsageError(f"--baseline {chosen}: the catalog entry has no sb3 run block")
     options = baseline_options(request, budget, n_envs)
     options["cost_limit"] = safe.cost_limit
     if same_class is not None:
         options["hyperparam"] = same_class
-    return replace(request, algorithms=(algorithm,), spec=spec, options=options)
+    return sibling_request(request, chosen, options)
 
 
 def recorded(venv: Any) -> Any:

@@ -28,6 +28,10 @@ def valid_names(algorithm_id: str) -> tuple[str, set[str]] | None:
         from rlpick.backends.sb3.safe import SAFE_KEYS
 
         names |= set(SAFE_KEYS)
+    if algorithm.model_based:
+        from rlpick.backends.sb3.mbpo import MODEL_KEYS
+
+        names |= set(MODEL_KEYS)
     return algorithm.class_name, names
 
 

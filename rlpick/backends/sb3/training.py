@@ -40,26 +40,38 @@ class Progress:
         self._bar: ProgressBar | None = None
         self._steps = 0
         self._status = ""
+        self._detail = ""
         self._next_draw = 0.0
 
     def start(self) -> None:
         self._bar = self._reporter.progress(self._title, self._total, unit="steps")
 
+    @property
+    def _info(self) -> str:
+        return " · ".join(part for part in (self._status, self._detail) if part)
+
     def advance_to(self, steps: int) -> None:
         self._steps = steps
         now = time.monotonic()
         if self._bar is not None and now >= self._next_draw:
-            self._bar.update(steps, self._status)
+            self._bar.update(steps, self._info)
             self._next_draw = now + 0.1
 
     def status(self, text: str) -> None:
+        """The latest evaluation."""
         self._status = text
         if self._bar is not None:
-            self._bar.update(self._steps, text)
+            self._bar.update(self._steps, self._info)
+
+    def detail(self, text: str) -> None:
+        """A second line of news beside the evaluation (MBPO: the model's loss)."""
+        self._detail = text
+        if self._bar is not None:
+            self._bar.update(self._steps, self._info)
 
     def stop(self, steps: int) -> None:
         if self._bar is not None:
-            self._bar.update(steps, self._status)
+            self._bar.update(steps, self._info)
             self._bar.close()
             self._bar = None
 

@@ -1,0 +1,561 @@
+"""``rlpick run pets ENV``: plan (every check, nothing written), then run; ``rlpick eval``.
+
+Settings come in layers, each value keeping its source: rlpick's defaults
+(``spec.KEYS``) < the catalog entry's ``run.defaults`` < its preset for the env <
+``--hyperparam`` < the budget flags. The run folder::
+
+    logs/pets/<EnvId>_<N>/
+      dynamics_model.pt  evaluations.npz  result.json  learning_curve.png  model_loss.png
+      <EnvId>/config.yml  args.yml
+
+``--baseline sac`` trains the model-free algorithm's own sb3 preset for the same env steps
+and draws its evaluation curve on the same axes: what the model bought, in samples.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import yaml
+
+from rlpick.backends.api import Reporter, RunRequest, Status
+from rlpick.backends.envelope import result_envelope, versions
+from rlpick.backends.mbrl import BACKEND
+from rlpick.backends.mbrl.spec import BUDGET, KEYS, PETS_DEFAULT, defaults
+from rlpick.backends.shared import EnvelopeFromPlan, torch_threads
+from rlpick.envs import EnvFactory, EnvTarget, action_kind, build, resolve, reward_threshold
+from rlpick.errors import RlpickError, UsageError
+from rlpick.mbrl.efficiency import compare
+from rlpick.mbrl.sources import Source, reward_source, termination_source
+from rlpick.runs import files_in, next_run_dir, safe_name, write_json
+
+if TYPE_CHECKING:
+    from rlpick.catalog import RunPreset
+
+RESULT_FILE, CURVE_FILE, LOSS_FILE = "result.json", "learning_curve.png", "model_loss.png"
+MODEL_FILE = "dynamics_model.pt"
+DEFAULT_BUDGET = 3_000
+DEFAULT_EVAL_EPISODES = 3
+_EVAL_SEED_OFFSET = 10_000
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A checked run: everything decided, nothing created yet."""
+
+    algorithm: str
+    target: EnvTarget
+    factory: EnvFactory
+    env_id: str | None
+    threshold: float | None
+    params: dict[str, Any]
+    sources: dict[str, str]
+    preset_key: str | None
+    preset: RunPreset | None
+    budget: int
+    eval_freq: int
+    eval_episodes: int
+    early_stop: bool
+    reward: Source
+    termination: Source
+    seed: int
+    seed_source: str
+    log_folder: Path
+    baseline: Any = None  # the sb3 Plan of the model-free run drawn beside
+    notes: tuple[str, ...] = ()
+
+    @property
+    def env_name(self) -> str:
+        return self.target.name
+
+
+def _probe(factory: EnvFactory, name: str) -> tuple[str | None, float | None, str]:
+    """(action kind, reward threshold, observation space) of the env, checked for PETS."""
+    env = build(factory, name)
+    try:
+        kind = action_kind(env.action_space)
+        threshold = reward_threshold(env)
+        obs = env.observation_space
+        flat = type(obs).__name__ == "Box" and len(obs.shape) == 1
+    finally:
+        env.close()
+    if kind != "continuous":
+        raise RlpickError(
+            f"pets plans continuous actions; {name} has {str(kind or 'other').replace('_', '-')} "
+            f"actions ({env.action_space})",
+            hint="for discrete actions try dqn or ppo (rlpick recommend --env "
+            f"{name} lists what fits); mbpo is continuous-only too",
+        )
+    if not flat:
+        raise RlpickError(
+            f"pets models flat vector observations; {name} observes {obs}",
+            hint="flatten the observations with a gymnasium wrapper (FlattenObservation)",
+        )
+    return kind, threshold, str(obs)
+
+
+def _layer(
+    params: dict[str, Any], sources: dict[str, str], values: Mapping[str, Any], label: str
+) -> None:
+    for key, value in values.items():
+        check = KEYS[key].check if key in KEYS else BUDGET.get(key)
+        if check is None:
+            known = ", ".join(sorted({*KEYS, *BUDGET}))
+            raise UsageError(f"{label}: {key!r} is not a setting of pets", hint=f"known: {known}")
+        try:
+            params[key] = check.apply(value)
+        except ValueError as exc:
+            raise UsageError(f"{label}: {key} {exc}") from None
+        sources[key] = label
+
+
+def plan(request: RunRequest) -> Plan:
+    """Check the env, every setting, the reward and termination sources and the baseline."""
+    target = resolve(request.target)
+    factory = EnvFactory.for_target(target, dict(request.option("env_kwargs") or {}))
+    kind, threshold, _ = _probe(factory, target.name)
+
+    params: dict[str, Any] = {**defaults(), "timesteps": DEFAULT_BUDGET}
+    sources = dict.fromkeys(params, PETS_DEFAULT)
+    entry = "catalog/algorithms/pets.yaml"
+    spec = request.spec
+    preset_key = next((k for k in (target.env_id, target.name) if k and k in spec.presets), None)
+    preset = spec.presets[preset_key] if preset_key else None
+    _layer(params, sources, spec.defaults, f"{entry} run.defaults")
+    if preset is not None:
+        _layer(params, sources, preset.values, f"preset {preset_key}")
+    _layer(params, sources, request.option("hyperparam") or {}, "--hyperparam")
+    for key in BUDGET:
+        if request.option(key) is not None:
+            params[key], sources[key] = request.option(key), f"--{key.replace('_', '-')}"
+    for small, large in (("elites", "ensemble_size"), ("cem_elites", "population")):
+        if params[small] > params[large]:
+            raise UsageError(
+                f"{small} ({params[small]}, from {sources[small]}) cannot exceed {large} "
+                f"({params[large]}, from {sources[large]})"
+            )
+    budget = int(params.pop("timesteps"))
+    eval_freq = int(params.pop("eval_freq", min(budget, 200)))
+    eval_episodes = int(params.pop("eval_episodes", DEFAULT_EVAL_EPISODES))
+    if params["random_steps"] >= budget:
+        raise UsageError(
+            f"random_steps ({params['random_steps']}) uses the whole budget of {budget} steps",
+            hint="raise --timesteps or lower -p random_steps",
+        )
+    reward = reward_source(request.option("reward"), target.env_id, default="known")
+    termination = termination_source(request.option("termination"), target.env_id)
+    notes = list(target.notes)
+    notes += [f"imagined rewards: {reward.text}", f"imagined terminations: {termination.text}"]
+    if preset is None:
+        notes.append(f"no preset for {target.name} in {entry}: rlpick's defaults (untuned)")
+    early_stop = bool(request.option("early_stop", True))
+    if early_stop and threshold is None:
+        notes.append(f"{target.name} has no reward threshold: training runs the whole budget")
+    result = Plan(
+        algorithm=request.algorithm.id,
+        target=target,
+        factory=factory,
+        env_id=target.env_id,
+        threshold=threshold,
+        params=params,
+        sources=sources,
+        preset_key=preset_key,
+        preset=preset,
+        budget=budget,
+        eval_freq=min(eval_freq, budget),
+        eval_episodes=eval_episodes,
+        early_stop=early_stop,
+        reward=reward,
+        termination=termination,
+        seed=request.seed,
+        seed_source=request.seed_source,
+        log_folder=request.log_folder,
+        notes=tuple(notes),
+    )
+    if request.option("baseline") is None:
+        return result
+    from rlpick.backends.sb3 import runner as sb3
+    from rlpick.backends.sb3.baseline import baseline_request
+    from rlpick.backends.sb3.mbpo import check_baseline
+
+    chosen = check_baseline(str(request.option("baseline")), kind or "continuous")
+    options = {
+        k: request.option(k) for k in ("env_kwargs",) if request.option(k) is not None
+    }
+    options.update(
+        timesteps=budget, eval_freq=result.eval_freq, eval_episodes=eval_episodes, early_stop=False
+    )
+    sibling = sb3.plan(baseline_request(request, chosen, options))
+    notes.append(f"baseline {chosen}: its own sb3 preset, the same budget and evaluations")
+    return replace(result, baseline=sibling, notes=tuple(notes))
+
+
+# -- the result ----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PetsResult(EnvelopeFromPlan):
+    plan: Plan
+    run_dir: Path | None
+    status: Status
+    time_s: float
+    steps: int
+    evaluations: tuple[Any, ...]
+    rounds: tuple[Any, ...]
+    plan_seconds_per_step: float | None
+    baseline: Any = None  # the baseline's Sb3Result
+    files: tuple[str, ...] = ()
+    found_versions: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def best_eval(self) -> Any:
+        return max(self.evaluations, key=lambda p: p.mean, default=None)
+
+    @property
+    def last_eval(self) -> Any:
+        return self.evaluations[-1] if self.evaluations else None
+
+    def sample_efficiency(self) -> dict[str, Any] | None:
+        if self.baseline is None:
+            return None
+        return compare(
+            [(p.timesteps, p.mean) for p in self.evaluations],
+            [(p.timesteps, p.mean) for p in self.baseline.evaluations],
+        )
+
+    def to_json(self) -> dict[str, Any]:
+        p = self.plan
+
+        def point(e: Any) -> dict[str, Any] | None:
+            if e is None:
+                return None
+            return {
+                "timesteps": e.timesteps,
+                "mean": e.mean,
+                "std": e.std,
+                "episodes": e.episodes,
+                "time_s": round(e.time_s, 3),
+            }
+
+        other = self.baseline
+        return {
+            **result_envelope("mbrl", self),
+            "env": p.env_name,
+            "env_kwargs": dict(p.factory.kwargs),
+            "budget": p.budget,
+            "timesteps": self.steps,
+            "plan_seconds_per_step": self.plan_seconds_per_step,
+            "reward_threshold": p.threshold,
+            "final_eval": point(self.last_eval),
+            "best_eval": point(self.best_eval),
+            "evaluations": [point(e) for e in self.evaluations],
+            "model_based": {
+                "reward": p.reward.to_json(),
+                "termination": p.termination.to_json(),
+                "model_rounds": [
+                    {
+                        "timesteps": r.timesteps,
+                        "real_transitions": r.rows,
+                        "epochs": r.epochs,
+                        "train_loss": r.train_loss,
+                        "holdout_mse": r.holdout_mse,
+                        "elites": list(r.elites),
+                        "time_s": round(r.time_s, 3),
+                    }
+                    for r in self.rounds
+                ],
+                "baseline": None
+                if other is None
+                else {
+                    "algorithm": other.algorithm,
+                    "run_dir": str(other.run_dir),
+                    "final_eval": None if other.final_eval is None else other.final_eval.to_json(),
+                    "best_eval": None if other.best_eval is None else other.best_eval.to_json(),
+                    "time_s": other.time_s,
+                    "evaluations": [
+                        {"timesteps": e.timesteps, "mean": e.mean, "std": e.std}
+                        for e in other.evaluations
+                    ],
+                },
+                "sample_efficiency": self.sample_efficiency(),
+            },
+            "hyperparams": {k: {"value": v, "source": p.sources[k]} for k, v in p.params.items()},
+            "preset": None
+            if p.preset is None
+            else {"env": p.preset_key, "tuned": p.preset.tuned, "source": p.preset.source},
+            "eval_freq": p.eval_freq,
+            "eval_episodes": p.eval_episodes,
+            "notes": list(p.notes),
+        }
+
+
+# -- running -------------------------------------------------------------------------------
+def pets_config(params: Mapping[str, Any], reward: Source, termination: Source) -> Any:
+    """The domain's PetsConfig from the flat settings."""
+    from rlpick.mbrl.cem import CEMConfig
+    from rlpick.mbrl.ensemble import EnsembleConfig
+    from rlpick.mbrl.pets import PetsConfig
+
+    ensemble = EnsembleConfig(
+        members=params["ensemble_size"],
+        elites=params["elites"],
+        hidden=params["model_hidden"],
+        layers=params["model_layers"],
+        learning_rate=params["model_lr"],
+        max_epochs=params["model_max_epochs"],
+        learn_reward=reward.kind == "learned",
+    )
+    cem = CEMConfig(
+        horizon=params["horizon"],
+        population=params["population"],
+        elites=params["cem_elites"],
+        iterations=params["iterations"],
+        alpha=params["alpha"],
+        particles=params["particles"],
+    )
+    done = {"known": "known", "function": "known", "learned": "learned", "never": "never"}
+    return PetsConfig(
+        ensemble=ensemble,
+        cem=cem,
+        random_steps=params["random_steps"],
+        train_every=params["train_every"],
+        reward="learned" if reward.kind == "learned" else "known",
+        done=done[termination.kind],
+    )
+
+
+def _functions(plan: Plan) -> tuple[Any, Any]:
+    from rlpick.mbrl.sources import load
+
+    return load(plan.reward, plan.env_id, "reward"), load(plan.termination, plan.env_id, "done")
+
+
+def _write_params(run_dir: Path, plan: Plan) -> None:
+    params_dir = run_dir / safe_name(plan.env_name)
+    params_dir.mkdir()
+    (params_dir / "config.yml").write_text(yaml.safe_dump(dict(plan.params), sort_keys=True))
+    args = {
+        "algo": plan.algorithm,
+        "env": plan.target.text,
+        "env_kwargs": dict(plan.factory.kwargs),
+        "seed": plan.seed,
+        "timesteps": plan.budget,
+        "eval_freq": plan.eval_freq,
+        "eval_episodes": plan.eval_episodes,
+        "early_stop": plan.early_stop,
+        "reward": plan.reward.to_json(),
+        "termination": plan.termination.to_json(),
+    }
+    (params_dir / "args.yml").write_text(yaml.safe_dump(args, sort_keys=False))
+
+
+def run(plan: Plan, reporter: Reporter) -> PetsResult:
+    """Plan-and-act as planned; the model and the results so far are saved even on Ctrl-C."""
+    from rlpick.mbrl.pets import PetsTrainer
+
+    found = versions(BACKEND.packages)
+    run_dir = next_run_dir(plan.log_folder, plan.algorithm, plan.env_name)
+    _write_params(run_dir, plan)
+    reporter.info(f"log path: {run_dir}")
+    reward_fn, done_fn = _functions(plan)
+    bar = reporter.progress(f"{plan.algorithm} {plan.env_name}", plan.budget, unit="steps")
+    news = {"eval": "", "model": ""}
+    last_draw = [0.0]
+
+    def info() -> str:
+        return " · ".join(v for v in news.values() if v)
+
+    def on_step(steps: int, last_round: Any) -> None:
+        if last_round is not None:
+            news["model"] = f"model holdout mse {last_round.holdout_mse:.4g}"
+        now = time.monotonic()
+        if now - last_draw[0] >= 0.1:
+            bar.update(min(steps, plan.budget), info())
+            last_draw[0] = now
+
+    def on_eval(point: Any) -> bool:
+        news["eval"] = f"eval {point.mean:.1f} ± {point.std:.1f}"
+        bar.update(min(point.timesteps, plan.budget), info())
+        return bool(plan.early_stop and plan.threshold is not None and point.mean >= plan.threshold)
+
+    interrupted = False
+    started = time.perf_counter()
+    with torch_threads(1):
+        trainer = PetsTrainer(
+            plan.factory,
+            pets_config(plan.params, plan.reward, plan.termination),
+            seed=plan.seed,
+            reward_fn=reward_fn,
+            done_fn=done_fn,
+        )
+        history = None
+        try:
+            history = trainer.run(
+                plan.budget,
+                eval_every=plan.eval_freq,
+                eval_episodes=plan.eval_episodes,
+                on_step=on_step,
+                on_eval=on_eval,
+            )
+        except KeyboardInterrupt:
+            interrupted = True
+        finally:
+            bar.update(min(trainer.steps, plan.budget), info())
+            bar.close()
+        wall = time.perf_counter() - started
+        if trainer.rounds:
+            trainer.ensemble.save(run_dir / MODEL_FILE)
+    evaluations = tuple(history.evaluations if history is not None else trainer.evaluations)
+    stopped_early = bool(history is not None and history.stopped_early)
+    status: Status = (
+        "interrupted" if interrupted else "stopped_early" if stopped_early else "completed"
+    )
+    baseline = None
+    if plan.baseline is not None and not interrupted:
+        from rlpick.backends.sb3 import runner as sb3
+
+        reporter.info(f"baseline: {plan.baseline.algorithm.id} on the same task, model-free")
+        baseline = sb3.run(plan.baseline, reporter)
+        if baseline.interrupted:
+            status = "interrupted"
+    result = PetsResult(
+        plan=plan,
+        run_dir=run_dir,
+        status=status,
+        time_s=wall,
+        steps=int(trainer.steps),
+        evaluations=evaluations,
+        rounds=tuple(trainer.rounds),
+        plan_seconds_per_step=trainer.plan_seconds_per_step,
+        baseline=baseline,
+        found_versions=found,
+    )
+    _save_evaluations(run_dir, evaluations)
+    _plot(run_dir, result)
+    result = replace(result, files=files_in(run_dir, RESULT_FILE))
+    write_json(run_dir / RESULT_FILE, result.to_json())
+    return result
+
+
+def _save_evaluations(run_dir: Path, points: tuple[Any, ...]) -> None:
+    np.savez(
+        run_dir / "evaluations.npz",
+        timesteps=np.array([p.timesteps for p in points], dtype=np.int64),
+        mean=np.array([p.mean for p in points], dtype=float),
+        std=np.array([p.std for p in points], dtype=float),
+    )
+
+
+def _plot(run_dir: Path, result: PetsResult) -> None:
+    from rlpick.plots import learning_curve, line_plot
+
+    p = result.plan
+    if result.rounds:
+        line_plot(
+            run_dir / LOSS_FILE,
+            f"pets on {p.env_name}: dynamics model",
+            x=[r.timesteps for r in result.rounds],
+            series={"holdout MSE (elites)": [r.holdout_mse for r in result.rounds]},
+            xlabel="env steps",
+            ylabel="validation loss",
+            log_y=True,
+        )
+    others = []
+    if result.baseline is not None:
+        others.append(
+            (
+                f"{result.baseline.algorithm} (model-free)",
+                [(e.timesteps, e.mean, e.std) for e in result.baseline.evaluations],
+            )
+        )
+    title = f"pets on {p.env_name} (seed {p.seed})"
+    learning_curve(
+        run_dir / CURVE_FILE,
+        title + (" - interrupted" if result.status == "interrupted" else ""),
+        evaluations=[(e.timesteps, e.mean, e.std) for e in result.evaluations],
+        threshold=p.threshold,
+        others=others,
+        label="pets evaluation (planning)",
+    )
+
+
+# -- rlpick eval RUN_DIR ---------------------------------------------------------------------
+@dataclass(frozen=True)
+class PetsEval:
+    run_dir: Path
+    env: str
+    seed: int
+    returns: tuple[float, ...]
+
+    def to_json(self) -> dict[str, Any]:
+        array = np.asarray(self.returns, dtype=float)
+        return {
+            "run_dir": str(self.run_dir),
+            "algorithm": "pets",
+            "env": self.env,
+            "seed": self.seed,
+            "episodes": len(self.returns),
+            "mean": float(array.mean()),
+            "std": float(array.std()),
+            "returns": list(self.returns),
+        }
+
+
+def evaluate_run(
+    run_dir: Path, *, episodes: int, seed: int | None, reporter: Reporter
+) -> PetsEval:
+    """Replan with the saved dynamics model (no refits) for ``episodes`` episodes."""
+    import json
+
+    from rlpick.mbrl.ensemble import Ensemble
+    from rlpick.mbrl.pets import PetsTrainer
+    from rlpick.mbrl.sources import load
+
+    if episodes < 1:
+        raise UsageError(f"--episodes must be at least 1, got {episodes}")
+    try:
+        data = json.loads((run_dir / RESULT_FILE).read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise RlpickError(f"{run_dir} is not a readable pets run folder: {exc}") from None
+    if not (run_dir / MODEL_FILE).is_file():
+        raise RlpickError(
+            f"{run_dir} has no {MODEL_FILE}: the run ended before the model was first fitted"
+        )
+    target = resolve(str(data["target"]))
+    factory = EnvFactory.for_target(target, data.get("env_kwargs") or {})
+    params = {k: v["value"] for k, v in data["hyperparams"].items()}
+    model = data["model_based"]
+    reward = Source(model["reward"]["kind"], model["reward"]["source"])
+    termination = Source(model["termination"]["kind"], model["termination"]["source"])
+    if "function" in (reward.kind, termination.kind):
+        args = yaml.safe_load((run_dir / safe_name(target.name) / "args.yml").read_text())
+        reward = replace(reward, spec=_spec_of(args["reward"]["source"]))
+        termination = replace(termination, spec=_spec_of(args["termination"]["source"]))
+    chosen_seed = int(data["seed"]) if seed is None else seed
+    with torch_threads(1):
+        trainer = PetsTrainer(
+            factory,
+            pets_config(params, reward, termination),
+            seed=chosen_seed,
+            reward_fn=load(reward, target.env_id, "reward"),
+            done_fn=load(termination, target.env_id, "done"),
+        )
+        trainer.ensemble = Ensemble.load(run_dir / MODEL_FILE)
+        bar = reporter.progress("evaluating", episodes, unit="episodes")
+        try:
+            returns = trainer.evaluate(
+                episodes,
+                seed=chosen_seed + _EVAL_SEED_OFFSET,
+                on_episode=lambda done: bar.update(done),
+            )
+        finally:
+            bar.close()
+    return PetsEval(run_dir, str(data["env"]), chosen_seed, tuple(float(r) for r in returns))
+
+
+def _spec_of(text: str) -> str:
+    """``module:function`` back from its source text ("mod:fn (given with --reward)")."""
+    return text.split(" ", 1)[0]

@@ -1,0 +1,97 @@
+"""The keys a PETS run block (and ``-p``) may set, their defaults, and their checks.
+
+Light: no torch. One flat table, so a catalog preset and ``-p horizon=25`` read alike. The
+model keys are named as MBPO's (``ensemble_size``, ``elites``, ``model_hidden``, ...), so the
+shared ensemble is configured the same way on both backends.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from rlpick.backends.api import SpecProblem
+from rlpick.values import Check
+
+if TYPE_CHECKING:
+    from rlpick.catalog import RunSpec
+
+PETS_DEFAULT = "rlpick default (PETS paper, Chua et al. 2018, where it gives one)"
+
+
+@dataclass(frozen=True)
+class Key:
+    """One run-block key: its default, its check and what it means."""
+
+    default: Any
+    check: Check
+
+
+def _int(help_text: str, ge: float = 1) -> Check:
+    return Check("int", help_text, ge=ge)
+
+
+def _real(help_text: str, **bounds: float) -> Check:
+    return Check("real", help_text, **bounds)
+
+
+#: Every key with its default. The planner's defaults are set so that PETS reaches a good
+#: Pendulum return in a few episodes on one CPU core (benchmarks/mbrl.py).
+KEYS: dict[str, Key] = {
+    # the dynamics ensemble (rlpick.mbrl.ensemble.EnsembleConfig)
+    "ensemble_size": Key(5, _int("members of the dynamics ensemble")),
+    "elites": Key(5, _int("members used for planning: the best on held-out data")),
+    "model_hidden": Key(200, _int("units per hidden layer of each member")),
+    "model_layers": Key(3, _int("hidden layers of each member")),
+    "model_lr": Key(1.0e-3, _real("learning rate of the dynamics ensemble", gt=0)),
+    "model_max_epochs": Key(50, _int("most training epochs per refit (early stopping may end sooner)")),
+    # the planner (rlpick.mbrl.cem.CEMConfig)
+    "horizon": Key(15, _int("planning horizon in steps")),
+    "population": Key(400, _int("action sequences sampled per CEM iteration")),
+    "cem_elites": Key(40, _int("best sequences that refit the sampling distribution")),
+    "iterations": Key(5, _int("CEM iterations per step")),
+    "alpha": Key(0.1, _real("smoothing of the sampling distribution between iterations", ge=0, lt=1)),
+    "particles": Key(20, _int("TS-inf particles per action sequence (each bound to one member)")),
+    # the loop (rlpick.mbrl.pets.PetsConfig)
+    "random_steps": Key(200, _int("random-action steps before the first model fit", ge=0)),
+    "train_every": Key(200, _int("env steps between refits of the model")),
+}
+#: Budget keys a run block may set as well (they have their own flags).
+BUDGET = {
+    "timesteps": _int("training budget in env steps"),
+    "eval_freq": _int("evaluate every N env steps"),
+    "eval_episodes": _int("episodes per evaluation"),
+}
+
+
+def defaults() -> dict[str, Any]:
+    return {k: key.default for k, key in KEYS.items()}
+
+
+def problems_in(values: Mapping[str, Any]) -> list[tuple[str, str]]:
+    """(key, message) for each unknown key or bad value."""
+    found = []
+    for name, value in values.items():
+        check = KEYS[name].check if name in KEYS else BUDGET.get(name)
+        if check is None:
+            known = ", ".join(sorted({*KEYS, *BUDGET}))
+            found.append((name, f"unknown key for pets (known: {known})"))
+            continue
+        try:
+            check.apply(value)
+        except ValueError as exc:
+            found.append((name, str(exc)))
+    return found
+
+
+def check_spec(algorithm_id: str, spec: RunSpec) -> list[SpecProblem]:
+    if algorithm_id != "pets":
+        return [SpecProblem("runner", f"the mbrl backend runs pets only, not {algorithm_id!r}")]
+    blocks = [("defaults", spec.defaults)]
+    blocks += [(f"presets.{env}.values", preset.values) for env, preset in spec.presets.items()]
+    return [
+        SpecProblem(f"{where}.{key}", message)
+        for where, values in blocks
+        for key, message in problems_in(values)
+    ]

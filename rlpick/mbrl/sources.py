@@ -1,0 +1,118 @@
+"""Where a model-based run's imagined rewards and terminations come from, said in words.
+
+``--reward`` is ``learned`` (the ensemble predicts it), ``known`` (rlpick's formula for a
+standard env, :mod:`rlpick.mbrl.known`) or ``module:function``; ``--termination`` is
+``known``, ``learned`` (a classifier), ``never`` or ``module:function``. Choosing is cheap
+and imports nothing heavy; :func:`load` turns a choice into the torch function.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, Literal
+
+from rlpick.errors import UsageError
+
+SourceKind = Literal["learned", "known", "function", "never"]
+REWARD_CHOICES = ("learned", "known")
+TERMINATION_CHOICES = ("known", "learned", "never")
+
+
+@dataclass(frozen=True)
+class Source:
+    """One choice: its kind, the function it names (``module:function``) and what to say."""
+
+    kind: SourceKind
+    text: str
+    spec: str = ""
+
+    def to_json(self) -> dict[str, Any]:
+        return {"kind": self.kind, "source": self.text}
+
+
+def _known_ids() -> list[str]:
+    from rlpick.mbrl.known import KNOWN
+
+    return sorted(KNOWN)
+
+
+def _known(env_id: str | None) -> Any:
+    from rlpick.mbrl.known import KNOWN
+
+    return KNOWN.get(env_id or "")
+
+
+def _function(flag: str, choice: str, what: str) -> Source:
+    module, sep, name = choice.partition(":")
+    if not sep or not module or not name:
+        raise UsageError(
+            f"{flag} {choice!r}: expected one of {what} or module:function",
+            hint=f"for example {flag} mypackage.model:{flag.removeprefix('--')}",
+        )
+    return Source("function", f"{choice} (given with {flag})", choice)
+
+
+def reward_source(choice: str | None, env_id: str | None, *, default: str) -> Source:
+    """The reward of imagined steps. ``default`` (``known`` or ``learned``) applies when the
+    user chose nothing; a default of ``known`` falls back to ``learned`` for envs rlpick has
+    no formula for, and says so."""
+    known = _known(env_id)
+    picked = choice or default
+    if picked == "learned":
+        how = "--reward" if choice else "default"
+        return Source("learned", f"learned by the dynamics ensemble ({how})")
+    if picked == "known":
+        if known is not None:
+            return Source("known", f"known: {known.source}")
+        if choice:
+            raise UsageError(
+                f"--reward known: rlpick has no reward formula for {env_id}",
+                hint="use --reward learned, or --reward module:function; rlpick knows: "
+                + ", ".join(_known_ids()),
+            )
+        return Source(
+            "learned", f"learned by the dynamics ensemble (rlpick has no formula for {env_id})"
+        )
+    return _function("--reward", picked, "learned, known")
+
+
+def termination_source(choice: str | None, env_id: str | None) -> Source:
+    """When imagined episodes end: the user's choice, else the env's known rule, else a
+    learned classifier."""
+    known = _known(env_id)
+    if choice is None:
+        if known is not None:
+            return Source("known", f"known: {_done_text(known)}")
+        return Source("learned", f"learned by a classifier (rlpick has no rule for {env_id})")
+    if choice == "known":
+        if known is None:
+            raise UsageError(
+                f"--termination known: rlpick has no termination rule for {env_id}",
+                hint="use --termination learned, never or module:function; rlpick knows: "
+                + ", ".join(_known_ids()),
+            )
+        return Source("known", f"known: {_done_text(known)}")
+    if choice == "learned":
+        return Source("learned", "learned by a classifier (--termination)")
+    if choice == "never":
+        return Source("never", "never: imagined episodes run to their horizon (--termination)")
+    return _function("--termination", choice, "known, learned, never")
+
+
+def load(
+    source: Source, env_id: str | None, part: Literal["reward", "done"]
+) -> Callable[..., Any] | None:
+    """The torch function of a known or given source (``None`` for learned and never)."""
+    if source.kind == "known":
+        known = _known(env_id)
+        return known.reward if part == "reward" else known.done  # type: ignore[no-any-return]
+    if source.kind == "function":
+        from rlpick.mbrl.known import load_function
+
+        return load_function(source.spec)
+    return None
+
+
+def _done_text(known: Any) -> str:
+    return str(getattr(known, "done_source", None) or known.source)
