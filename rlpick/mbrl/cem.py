@@ -24,7 +24,7 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from rlpick.mbrl.known import DoneFn, RewardFn
+from rlpick.mbrl.known import DoneFn, RewardFn, never_done
 
 Propagation = Literal["ts_inf", "ts_1"]
 #: Predicted returns of ``(K, H, act_dim)`` action sequences, ``(K,)``; higher is better.
@@ -180,6 +180,7 @@ def trajectory_returns(
         else:
             raise ValueError("trajectory_returns: the model predicts no reward; give reward_fn")
         total += torch.where(alive, reward, torch.zeros_like(reward))
-        alive = alive & ~done_fn(*flat, flat_next).reshape(particles, n_seq)
+        if done_fn is not never_done:  # most envs with a time limit only: skip the work
+            alive = alive & ~done_fn(*flat, flat_next).reshape(particles, n_seq)
         state = next_state
     return total.mean(0)

@@ -184,6 +184,7 @@ class Ensemble:
         self.in_norm = _Normaliser(obs_dim + act_dim).to(self.device)
         self.out_norm = _Normaliser(self.out_dim).to(self.device)
         self.elites: tuple[int, ...] = tuple(range(self.config.elites))
+        self._all_members = torch.arange(self.config.members, device=self.device)
         self.trained = False
 
     # -- training ---------------------------------------------------------------------------
@@ -361,7 +362,11 @@ class Ensemble:
         gathering of rows. Returns ``(next_obs (G, M, obs_dim), reward (G, M))``.
         """
         x = self._norm_x(torch.cat([obs, act], dim=-1))
-        mean, logvar = self._forward(x, members)
+        if len(members) == self.config.members and torch.equal(members, self._all_members):
+            members_or_all = None  # every member in order: skip gathering the weights
+        else:
+            members_or_all = members
+        mean, logvar = self._forward(x, members_or_all)
         noise = torch.randn(mean.shape, generator=generator).to(self.device)
         out = (mean + torch.exp(0.5 * logvar) * noise) * self.out_norm.std + self.out_norm.mean
         next_obs = obs + out[..., : self.obs_dim]
