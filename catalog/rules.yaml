@@ -425,9 +425,16 @@ preferences:
     reason: learns a dynamics model and plans or trains in it, which saves real samples
   - id: primer_model_based
     when: {dynamics: [known, learnable], states: [large, unsure]}
-    match: {ids: [mbpo, dreamer, dreamerv3]}
+    match: {ids: [mbpo, pets, dreamer, dreamerv3]}
     weight: 2.0
     reason: "the primer's picks when the dynamics are known or learnable"
+  - id: world_model_on_state
+    when: {observations: [state, unsure], dynamics: [learnable]}
+    match: {flags: [pixels], model_access: [learned]}
+    weight: -1.5
+    caution: >-
+      a latent world model built for images; on state vectors an ensemble of dynamics models
+      (mbpo, pets) learns from fewer samples and far less compute
   - id: unknown_model
     when: {dynamics: [unknown]}
     match: {model_access: [learned]}

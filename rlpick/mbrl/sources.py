@@ -77,14 +77,20 @@ def reward_source(choice: str | None, env_id: str | None, *, default: str) -> So
     return _function("--reward", picked, "learned, known")
 
 
-def termination_source(choice: str | None, env_id: str | None) -> Source:
+def termination_source(choice: str | None, env_id: str | None, *, can_learn: bool = True) -> Source:
     """When imagined episodes end: the user's choice, else the env's known rule, else a
-    learned classifier."""
+    learned classifier (``never``, with a warning, where the backend cannot learn one)."""
     known = _known(env_id)
     if choice is None:
         if known is not None:
             return Source("known", f"known: {_done_text(known)}")
-        return Source("learned", f"learned by a classifier (rlpick has no rule for {env_id})")
+        if can_learn:
+            return Source("learned", f"learned by a classifier (rlpick has no rule for {env_id})")
+        return Source(
+            "never",
+            f"never: rlpick has no rule for {env_id}; if it can end early, give --termination "
+            "module:function",
+        )
     if choice == "known":
         if known is None:
             raise UsageError(
@@ -94,6 +100,12 @@ def termination_source(choice: str | None, env_id: str | None) -> Source:
             )
         return Source("known", f"known: {_done_text(known)}")
     if choice == "learned":
+        if not can_learn:
+            raise UsageError(
+                "--termination learned: pets plans with a known rule, never, or "
+                "module:function (mbpo can learn a classifier)",
+                hint="give --termination never or --termination module:function",
+            )
         return Source("learned", "learned by a classifier (--termination)")
     if choice == "never":
         return Source("never", "never: imagined episodes run to their horizon (--termination)")
@@ -115,4 +127,4 @@ def load(
 
 
 def _done_text(known: Any) -> str:
-    return str(getattr(known, "done_source", None) or known.source)
+    return f"rlpick's rule, from {known.source}"

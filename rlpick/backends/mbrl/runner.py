@@ -148,7 +148,7 @@ def plan(request: RunRequest) -> Plan:
             hint="raise --timesteps or lower -p random_steps",
         )
     reward = reward_source(request.option("reward"), target.env_id, default="known")
-    termination = termination_source(request.option("termination"), target.env_id)
+    termination = termination_source(request.option("termination"), target.env_id, can_learn=False)
     notes = list(target.notes)
     notes += [f"imagined rewards: {reward.text}", f"imagined terminations: {termination.text}"]
     if preset is None:
@@ -184,9 +184,7 @@ def plan(request: RunRequest) -> Plan:
     from rlpick.backends.sb3.mbpo import check_baseline
 
     chosen = check_baseline(str(request.option("baseline")), kind or "continuous")
-    options = {
-        k: request.option(k) for k in ("env_kwargs",) if request.option(k) is not None
-    }
+    options = {k: request.option(k) for k in ("env_kwargs",) if request.option(k) is not None}
     options.update(
         timesteps=budget, eval_freq=result.eval_freq, eval_episodes=eval_episodes, early_stop=False
     )
@@ -257,7 +255,7 @@ class PetsResult(EnvelopeFromPlan):
                 "termination": p.termination.to_json(),
                 "model_rounds": [
                     {
-                        "timesteps": r.timesteps,
+                        "timesteps": steps,
                         "real_transitions": r.rows,
                         "epochs": r.epochs,
                         "train_loss": r.train_loss,
@@ -265,7 +263,7 @@ class PetsResult(EnvelopeFromPlan):
                         "elites": list(r.elites),
                         "time_s": round(r.time_s, 3),
                     }
-                    for r in self.rounds
+                    for steps, r in self.rounds
                 ],
                 "baseline": None
                 if other is None
@@ -316,14 +314,13 @@ def pets_config(params: Mapping[str, Any], reward: Source, termination: Source) 
         alpha=params["alpha"],
         particles=params["particles"],
     )
-    done = {"known": "known", "function": "known", "learned": "learned", "never": "never"}
     return PetsConfig(
         ensemble=ensemble,
         cem=cem,
         random_steps=params["random_steps"],
         train_every=params["train_every"],
         reward="learned" if reward.kind == "learned" else "known",
-        done=done[termination.kind],
+        done="never" if termination.kind == "never" else "known",
     )
 
 
@@ -368,7 +365,11 @@ def run(plan: Plan, reporter: Reporter) -> PetsResult:
     def info() -> str:
         return " · ".join(v for v in news.values() if v)
 
+    round_steps: list[int] = []
+
     def on_step(steps: int, last_round: Any) -> None:
+        while len(round_steps) < len(trainer.rounds):
+            round_steps.append(steps)
         if last_round is not None:
             news["model"] = f"model holdout mse {last_round.holdout_mse:.4g}"
         now = time.monotonic()
@@ -376,7 +377,10 @@ def run(plan: Plan, reporter: Reporter) -> PetsResult:
             bar.update(min(steps, plan.budget), info())
             last_draw[0] = now
 
+    evaluations: list[Any] = []
+
     def on_eval(point: Any) -> bool:
+        evaluations.append(point)
         news["eval"] = f"eval {point.mean:.1f} ± {point.std:.1f}"
         bar.update(min(point.timesteps, plan.budget), info())
         return bool(plan.early_stop and plan.threshold is not None and point.mean >= plan.threshold)
@@ -408,7 +412,6 @@ def run(plan: Plan, reporter: Reporter) -> PetsResult:
         wall = time.perf_counter() - started
         if trainer.rounds:
             trainer.ensemble.save(run_dir / MODEL_FILE)
-    evaluations = tuple(history.evaluations if history is not None else trainer.evaluations)
     stopped_early = bool(history is not None and history.stopped_early)
     status: Status = (
         "interrupted" if interrupted else "stopped_early" if stopped_early else "completed"
@@ -427,17 +430,30 @@ def run(plan: Plan, reporter: Reporter) -> PetsResult:
         status=status,
         time_s=wall,
         steps=int(trainer.steps),
-        evaluations=evaluations,
-        rounds=tuple(trainer.rounds),
-        plan_seconds_per_step=trainer.plan_seconds_per_step,
+        evaluations=tuple(evaluations),
+        rounds=tuple(zip(round_steps, trainer.rounds, strict=False)),
+        plan_seconds_per_step=_seconds_per_planned_step(
+            wall, trainer.steps, plan.params["random_steps"], trainer.rounds, evaluations
+        ),
         baseline=baseline,
         found_versions=found,
     )
-    _save_evaluations(run_dir, evaluations)
+    _save_evaluations(run_dir, tuple(evaluations))
     _plot(run_dir, result)
     result = replace(result, files=files_in(run_dir, RESULT_FILE))
     write_json(run_dir / RESULT_FILE, result.to_json())
     return result
+
+
+def _seconds_per_planned_step(
+    wall: float, steps: int, random_steps: int, rounds: Any, evaluations: Any
+) -> float | None:
+    """Wall time of the planned steps (the run less its model fits and evaluations), each."""
+    planned = steps - random_steps
+    if planned <= 0:
+        return None
+    spent = wall - sum(r.time_s for r in rounds) - sum(e.duration_s for e in evaluations)
+    return max(spent, 0.0) / planned
 
 
 def _save_evaluations(run_dir: Path, points: tuple[Any, ...]) -> None:
@@ -457,8 +473,8 @@ def _plot(run_dir: Path, result: PetsResult) -> None:
         line_plot(
             run_dir / LOSS_FILE,
             f"pets on {p.env_name}: dynamics model",
-            x=[r.timesteps for r in result.rounds],
-            series={"holdout MSE (elites)": [r.holdout_mse for r in result.rounds]},
+            x=[steps for steps, _ in result.rounds],
+            series={"holdout MSE (elites)": [r.holdout_mse for _, r in result.rounds]},
             xlabel="env steps",
             ylabel="validation loss",
             log_y=True,
@@ -504,14 +520,12 @@ class PetsEval:
         }
 
 
-def evaluate_run(
-    run_dir: Path, *, episodes: int, seed: int | None, reporter: Reporter
-) -> PetsEval:
+def evaluate_run(run_dir: Path, *, episodes: int, seed: int | None, reporter: Reporter) -> PetsEval:
     """Replan with the saved dynamics model (no refits) for ``episodes`` episodes."""
     import json
 
     from rlpick.mbrl.ensemble import Ensemble
-    from rlpick.mbrl.pets import PetsTrainer
+    from rlpick.mbrl.pets import PetsTrainer, evaluate
     from rlpick.mbrl.sources import load
 
     if episodes < 1:
@@ -544,13 +558,14 @@ def evaluate_run(
             done_fn=load(termination, target.env_id, "done"),
         )
         trainer.ensemble = Ensemble.load(run_dir / MODEL_FILE)
+        controller = trainer.controller(seed=chosen_seed + _EVAL_SEED_OFFSET)
         bar = reporter.progress("evaluating", episodes, unit="episodes")
+        returns = []
         try:
-            returns = trainer.evaluate(
-                episodes,
-                seed=chosen_seed + _EVAL_SEED_OFFSET,
-                on_episode=lambda done: bar.update(done),
-            )
+            for episode in range(episodes):
+                seed_i = chosen_seed + _EVAL_SEED_OFFSET + episode
+                returns += list(evaluate(factory, controller, 1, seed=seed_i))
+                bar.update(episode + 1)
         finally:
             bar.close()
     return PetsEval(run_dir, str(data["env"]), chosen_seed, tuple(float(r) for r in returns))

@@ -45,13 +45,17 @@ KEYS: dict[str, Key] = {
     "model_hidden": Key(200, _int("units per hidden layer of each member")),
     "model_layers": Key(3, _int("hidden layers of each member")),
     "model_lr": Key(1.0e-3, _real("learning rate of the dynamics ensemble", gt=0)),
-    "model_max_epochs": Key(50, _int("most training epochs per refit (early stopping may end sooner)")),
+    "model_max_epochs": Key(
+        50, _int("most training epochs per refit (early stopping may end sooner)")
+    ),
     # the planner (rlpick.mbrl.cem.CEMConfig)
     "horizon": Key(15, _int("planning horizon in steps")),
     "population": Key(400, _int("action sequences sampled per CEM iteration")),
     "cem_elites": Key(40, _int("best sequences that refit the sampling distribution")),
     "iterations": Key(5, _int("CEM iterations per step")),
-    "alpha": Key(0.1, _real("smoothing of the sampling distribution between iterations", ge=0, lt=1)),
+    "alpha": Key(
+        0.1, _real("smoothing of the sampling distribution between iterations", ge=0, lt=1)
+    ),
     "particles": Key(20, _int("TS-inf particles per action sequence (each bound to one member)")),
     # the loop (rlpick.mbrl.pets.PetsConfig)
     "random_steps": Key(200, _int("random-action steps before the first model fit", ge=0)),
