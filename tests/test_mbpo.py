@@ -59,7 +59,9 @@ def _fill_real(buffer: object, n: int) -> None:
         )
 
 
-@pytest.mark.parametrize(("ratio", "batch", "real"), [(0.05, 200, 10), (0.25, 64, 16), (1.0, 32, 32)])
+@pytest.mark.parametrize(
+    ("ratio", "batch", "real"), [(0.05, 200, 10), (0.25, 64, 16), (1.0, 32, 32)]
+)
 def test_batches_mix_real_and_model_data_in_the_stated_ratio(
     ratio: float, batch: int, real: int
 ) -> None:
@@ -145,7 +147,11 @@ def test_the_sac_baseline_is_drawn_beside_with_the_sample_efficiency(tmp_path: P
         ("mbpo CartPole-v1", 1, ["cannot handle", "discrete actions"]),
         ("mbpo Pendulum-v1 -p elites=9", 2, ["cannot exceed ensemble_size"]),
         ("mbpo Pendulum-v1 -p real_ratio=0", 2, ["real_ratio", "(0, 1]"]),
-        ("mbpo Pendulum-v1 -p rollout_schedule=[1,2]", 2, ["rollout_schedule", "four whole numbers"]),
+        (
+            "mbpo Pendulum-v1 -p rollout_schedule=[1,2]",
+            2,
+            ["rollout_schedule", "four whole numbers"],
+        ),
         ("mbpo Pendulum-v1 -p model_trian_freq=5", 2, ["model_train_freq"]),
         ("mbpo Pendulum-v1 -p normalize=true", 1, ["normalize"]),
         ("mbpo Pendulum-v1 --baseline ppo", 2, ["model-free off-policy", "sac"]),
@@ -198,3 +204,65 @@ def test_ctrl_c_keeps_the_model_and_the_sac_policy(tmp_path: Path, interrupting:
     run_dir = Path(data["run_dir"])
     assert (run_dir / "dynamics_model.pt").is_file() and (run_dir / "Pendulum-v1.zip").is_file()
     assert data["timesteps"] == 160  # stopped inside the second refit's rollouts
+
+
+# -- the learned termination -----------------------------------------------------------------
+def test_the_termination_classifier_learns_a_boundary_and_says_never_without_endings() -> None:
+    import torch
+
+    from rlpick.mbrl.termination import TerminationModel
+
+    rng = np.random.default_rng(0)
+    obs = rng.uniform(-1, 1, size=(2000, 2)).astype(np.float32)
+    act = rng.uniform(-1, 1, size=(2000, 1)).astype(np.float32)
+    next_obs = obs + 0.3 * act
+    ended = next_obs[:, 0] > 0.8
+    model = TerminationModel(2, 1, seed=0)
+    assert model.fit(obs, act, next_obs, np.zeros(2000, bool)) == 0.0
+    assert not model.predict(*(torch.as_tensor(x) for x in (obs, act, next_obs))).any()
+    model.fit(obs, act, next_obs, ended)
+    guess = model.predict(*(torch.as_tensor(x) for x in (obs, act, next_obs))).numpy()
+    assert (guess == ended).mean() > 0.95
+    assert guess[ended].mean() > 0.8  # the rare class is found, not ignored
+
+
+@pytest.fixture
+def walk_env(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
+    """A 1-D walk that ends when |x| > 1: an env rlpick has no termination rule for."""
+    (tmp_path / "mbpo_walk.py").write_text(
+        textwrap.dedent(
+            """
+            import gymnasium as gym
+            import numpy as np
+
+            class Walk(gym.Env):
+                observation_space = gym.spaces.Box(-5, 5, shape=(1,), dtype=np.float32)
+                action_space = gym.spaces.Box(-1, 1, shape=(1,), dtype=np.float32)
+
+                def reset(self, *, seed=None, options=None):
+                    super().reset(seed=seed)
+                    self.x, self.t = 0.0, 0
+                    return np.array([self.x], np.float32), {}
+
+                def step(self, action):
+                    self.x += 0.5 * float(action[0])
+                    self.t += 1
+                    ended = abs(self.x) > 1
+                    return np.array([self.x], np.float32), -abs(self.x), ended, self.t >= 30, {}
+            """
+        )
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
+    return "mbpo_walk:Walk"
+
+
+def test_an_env_without_a_known_rule_gets_a_learned_termination(
+    tmp_path: Path, walk_env: str
+) -> None:
+    data = run_json(
+        f"mbpo {walk_env} {TINY.replace('--env-kwargs max_episode_steps=60', '')} -f {tmp_path}"
+    )
+    model = data["model_based"]
+    assert model["termination"]["kind"] == "learned"
+    assert "classifier" in model["termination"]["source"]
+    assert (Path(data["run_dir"]) / "termination_model.pt").is_file()

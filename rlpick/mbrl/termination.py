@@ -68,7 +68,7 @@ class TerminationModel:
                 optimiser.zero_grad()
                 loss.backward()
                 optimiser.step()
-        return float(loss)
+        return float(loss.detach())
 
     @torch.no_grad()
     def predict(self, obs: Tensor, act: Tensor, next_obs: Tensor) -> Tensor:
