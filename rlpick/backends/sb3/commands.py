@@ -48,11 +48,11 @@ def eval_run(
     ] = None,
     json_out: JsonOption = False,
 ) -> None:
-    """Load a saved run (SB3, Tianshou, bc, dagger or marl) and evaluate it.
+    """Load a saved run (SB3, Tianshou, bc, dagger, marl or pets) and evaluate it.
 
     SB3 runs load with their VecNormalize statistics (frozen); a backend with its own
-    evaluation (marl: BenchMARL's checkpoint) runs it; runs of other backends are evaluated
-    by rolling their saved policy out greedily.
+    evaluation (marl: BenchMARL's checkpoint; pets: replanning with the saved model) runs
+    it; runs of other backends are evaluated by rolling their saved policy out greedily.
     """
     from rlpick.backends.policies import evaluate, read_run
 
