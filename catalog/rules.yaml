@@ -425,9 +425,14 @@ preferences:
     reason: learns a dynamics model and plans or trains in it, which saves real samples
   - id: primer_model_based
     when: {dynamics: [known, learnable], states: [large, unsure]}
-    match: {ids: [mbpo, pets, dreamer, dreamerv3]}
+    match: {ids: [mbpo, dreamer, dreamerv3]}
     weight: 2.0
     reason: "the primer's picks when the dynamics are known or learnable"
+  - id: primer_pets
+    when: {dynamics: [learnable], states: [large, unsure]}
+    match: {ids: [pets]}
+    weight: 1.0
+    reason: "the primer's Question 1 names PETS beside MBPO and Dreamer for learnable dynamics"
   - id: world_model_on_state
     when: {observations: [state, unsure], dynamics: [learnable]}
     match: {flags: [pixels], model_access: [learned]}

@@ -123,6 +123,21 @@ ROWS = [
         top=("mbpo",),
     ),
     Row(
+        "issue 19",
+        "learnable dynamics, continuous actions, state vectors: the ensemble methods, runnable",
+        {"dynamics": "learnable", "actions": "continuous", "observations": "state"},
+        first=("mbpo",),
+        top=("mbpo", "pets"),
+        command="rlpick run mbpo Pendulum-v1",
+    ),
+    Row(
+        "issue 19",
+        "learnable dynamics from pixels: a latent world model",
+        {"dynamics": "learnable", "actions": "continuous", "observations": "pixels"},
+        first=("dreamerv3", "dreamer"),
+        top=("dreamerv3",),
+    ),
+    Row(
         PRIMER_TABLE,
         "distributed, massive scale",
         {"scale": "cluster"},

@@ -14,8 +14,10 @@ from rlpick.backends.sb3.hyperparams import (
     constructor_defaults,
     normalize_kwargs,
     resolve,
+    split_keys,
     to_sb3,
 )
+from rlpick.backends.sb3.mbpo import MODEL_KEYS
 from rlpick.backends.sb3.safe import split_layers
 from rlpick.catalog import load_catalog
 from rlpick.errors import RlpickError, UsageError
@@ -180,6 +182,8 @@ def test_catalog_defaults_and_presets_are_valid_for_the_class(algorithm, spec):
             assert preset.source.strip(), f"{algorithm.id} preset {env} needs a source"
             layer = Layer(f"preset {env}", preset.values, f"{algorithm.id} presets.{env}")
             layers, safe_values = split_layers([defaults, layer])
+            layers, model_values = split_keys(layers, MODEL_KEYS)
+            assert not model_values or entry.model_based, "model keys only in mbpo"
             if entry.safety is not None:  # the multiplier's settings, checked by their rule
                 make_multiplier(entry.safety, {k: v for k, (v, _) in safe_values.items()})
             else:
