@@ -71,6 +71,9 @@ implementations:
     url: https://github.com/google-research/dreamer
     notes: Original TensorFlow implementation; no longer maintained.
 related:
+  - id: mbpo
+    relation: alternative_to
+    note: On state vectors, a dynamics ensemble under SAC learns from fewer samples for far less compute (rlpick runs it).
   - id: world_models
     relation: alternative_to
     note: An earlier world-model agent whose controller is evolved rather than learned by gradients.

@@ -66,6 +66,9 @@ implementations:
     url: https://github.com/danijar/dreamerv2
     notes: Author's TensorFlow 2 implementation; archived.
 related:
+  - id: mbpo
+    relation: alternative_to
+    note: On state vectors, a dynamics ensemble under SAC learns from fewer samples for far less compute (rlpick runs it).
   - id: dreamer
     relation: improves_on
     note: Categorical latents, KL balancing and discrete-action support.

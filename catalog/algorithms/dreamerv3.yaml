@@ -80,6 +80,9 @@ implementations:
     path: ding.policy.mbpolicy.dreamer.DREAMERPolicy
     notes: DI-engine's DreamerV3 policy; the world model lives in ding.world_model.dreamer.
 related:
+  - id: mbpo
+    relation: alternative_to
+    note: On state vectors, a dynamics ensemble under SAC learns from fewer samples for far less compute (rlpick runs it).
   - id: dreamerv2
     relation: improves_on
     note: Adds symlog predictions, return normalisation and other fixes so one configuration works everywhere.
