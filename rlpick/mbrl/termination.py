@@ -74,7 +74,8 @@ class TerminationModel:
     def predict(self, obs: Tensor, act: Tensor, next_obs: Tensor) -> Tensor:
         if not self.seen_ending:
             return torch.zeros(len(obs), dtype=torch.bool)
-        return self.net(self._inputs(obs, act, next_obs)).squeeze(-1) > 0
+        logits: Tensor = self.net(self._inputs(obs, act, next_obs))
+        return logits.squeeze(-1) > 0
 
     def save(self, path: Path) -> None:
         torch.save(

@@ -453,7 +453,7 @@ def _seconds_per_planned_step(
     if planned <= 0:
         return None
     spent = wall - sum(r.time_s for r in rounds) - sum(e.duration_s for e in evaluations)
-    return max(spent, 0.0) / planned
+    return float(max(spent, 0.0)) / planned
 
 
 def _save_evaluations(run_dir: Path, points: tuple[Any, ...]) -> None:

@@ -32,8 +32,10 @@ def _int(help_text: str, ge: float = 1) -> Check:
     return Check("int", help_text, ge=ge)
 
 
-def _real(help_text: str, **bounds: float) -> Check:
-    return Check("real", help_text, **bounds)
+def _real(
+    help_text: str, *, ge: float | None = None, gt: float | None = None, lt: float | None = None
+) -> Check:
+    return Check("real", help_text, ge=ge, gt=gt, lt=lt)
 
 
 #: Every key with its default. The planner's defaults are set so that PETS reaches a good

@@ -140,7 +140,10 @@ class MixedReplayBuffer(ReplayBuffer):
             self.model_dones[index],
             self._normalize_reward(self.model_rewards[index], env),
         )
-        parts = [torch.cat([r, self.to_torch(m)]) for r, m in zip(real[:5], model, strict=True)]
+        parts = [
+            torch.cat([r, self.to_torch(np.asarray(m))])
+            for r, m in zip(real[:5], model, strict=True)
+        ]
         return ReplayBufferSamples(*parts)
 
 
@@ -185,7 +188,8 @@ def _unscaler(action_space: Any) -> Any:
     high = torch.as_tensor(action_space.high, dtype=torch.float32)
 
     def unscale(act: torch.Tensor) -> torch.Tensor:
-        return low + (act + 1.0) * 0.5 * (high - low)
+        scaled: torch.Tensor = low + (act + 1.0) * 0.5 * (high - low)
+        return scaled
 
     return unscale
 
@@ -195,7 +199,8 @@ def _in_env_units(fn: Any, unscale: Any) -> Any:
         return None
 
     def wrapped(obs: torch.Tensor, act: torch.Tensor, next_obs: torch.Tensor) -> torch.Tensor:
-        return fn(obs, unscale(act), next_obs)
+        out: torch.Tensor = fn(obs, unscale(act), next_obs)
+        return out
 
     return wrapped
 
@@ -216,7 +221,7 @@ def model_callback(plan: ModelPlan, log: ModelLog, progress: Progress, seed: int
             self.rng = np.random.default_rng(seed)
 
         def _on_training_start(self) -> None:
-            model = self.model
+            model: Any = self.model
             obs_dim = int(np.prod(model.observation_space.shape))
             act_dim = int(np.prod(model.action_space.shape))
             config = EnsembleConfig(
@@ -242,7 +247,7 @@ def model_callback(plan: ModelPlan, log: ModelLog, progress: Progress, seed: int
 
         def _on_step(self) -> bool:
             steps = int(self.num_timesteps)
-            if steps < max(1, int(self.model.learning_starts)):
+            if steps < max(1, int(getattr(self.model, "learning_starts", 0))):
                 return True
             if self.last_fit is not None and steps - self.last_fit < plan["model_train_freq"]:
                 return True
@@ -252,7 +257,8 @@ def model_callback(plan: ModelPlan, log: ModelLog, progress: Progress, seed: int
 
         def refit(self, steps: int) -> None:
             started = time.perf_counter()
-            buffer: MixedReplayBuffer = self.model.replay_buffer
+            sac: Any = self.model
+            buffer: MixedReplayBuffer = sac.replay_buffer
             data = buffer.real_transitions()
             progress.detail(f"fitting the model on {len(data['obs']):,} transitions")
             fit = self.ensemble.fit(data["obs"], data["act"], data["next_obs"], data["reward"])
@@ -265,7 +271,7 @@ def model_callback(plan: ModelPlan, log: ModelLog, progress: Progress, seed: int
             starts = data["obs"][
                 self.rng.integers(0, len(data["obs"]), size=plan["rollout_batch_size"])
             ]
-            actor = self.model.actor
+            actor = sac.actor
 
             def policy(obs: np.ndarray) -> np.ndarray:
                 with torch.no_grad():

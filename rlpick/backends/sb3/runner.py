@@ -174,7 +174,7 @@ def plan(request: RunRequest) -> Plan:
     if safe is not None:
         factory = replace(factory, cost=safe.cost)
     model, layers = mbpo.plan_model(algorithm, request, env.env_id or env.name, layers)
-    fixed = None
+    fixed: dict[str, Any] | None = None
     if algorithm.goal_relabelling:
         fixed = {"replay_buffer_class": "HerReplayBuffer"}
     elif model is not None:
