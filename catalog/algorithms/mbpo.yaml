@@ -98,12 +98,16 @@ run:
       Pendulum-v1:
         source: >-
           rlpick default, not tuned: the paper has no Pendulum. SAC's Zoo learning rate
-          (1.0e-3), a 400-step warm-up, 1-step rollouts and a rollout batch sized for a CPU.
+          (1.0e-3) with 64x64 networks (a third of the update time of 256x256 on a CPU, which
+          matters at 20 updates per step), a 200-step warm-up, a model refit every 100 steps,
+          1-step rollouts and a rollout batch sized for a CPU (benchmarks/mbrl.py).
         tuned: false
         values:
-          n_timesteps: 5000
+          n_timesteps: 2000
           learning_rate: 1.0e-3
-          learning_starts: 400
+          learning_starts: 200
+          model_train_freq: 100
           gradient_steps: 20
+          policy_kwargs: {net_arch: [64, 64]}
           rollout_schedule: [1, 1, 1, 1]
           rollout_batch_size: 20000
