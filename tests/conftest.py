@@ -60,3 +60,39 @@ def make_catalog(tmp_path: Path) -> Callable[..., Path]:
 
 DELETE = object()
 """Pass as an override value to remove that key from a copied entry."""
+
+
+class RunCli:
+    """``rlpick run`` through typer's CliRunner, for the run-backend tests."""
+
+    def invoke(self, args: str) -> Any:
+        import shlex
+
+        from typer.testing import CliRunner
+
+        from rlpick.cli import app
+
+        return CliRunner().invoke(app, ["run", *shlex.split(args)])
+
+    def json(self, args: str) -> dict[str, Any]:
+        import json
+
+        result = self.invoke(args + " --json")
+        assert result.exit_code == 0, result.output
+        data: dict[str, Any] = json.loads(result.stdout)
+        return data
+
+    def refused(self, args: str, folder: Path, code: int, words: list[str]) -> None:
+        """The run exits ``code`` with each of ``words`` in its message, no traceback, and
+        writes no result into ``folder``."""
+        result = self.invoke(f"{args} -f {folder}")
+        assert result.exit_code == code, result.output
+        for word in words:
+            assert word in result.output
+        assert "Traceback" not in result.output
+        assert not any(folder.rglob("result.json"))
+
+
+@pytest.fixture
+def run_cli() -> RunCli:
+    return RunCli()

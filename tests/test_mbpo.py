@@ -7,6 +7,7 @@ import json
 import shlex
 import textwrap
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -161,14 +162,9 @@ def test_the_sac_baseline_is_drawn_beside_with_the_sample_efficiency(tmp_path: P
     ],
 )
 def test_bad_input_is_refused_before_anything_is_written(
-    tmp_path: Path, args: str, code: int, words: list[str]
+    tmp_path: Path, run_cli: Any, args: str, code: int, words: list[str]
 ) -> None:
-    result = invoke(f"{args} -f {tmp_path}")
-    assert result.exit_code == code, result.output  # type: ignore[attr-defined]
-    for word in words:
-        assert word in result.output  # type: ignore[attr-defined]
-    assert "Traceback" not in result.output  # type: ignore[attr-defined]
-    assert not any(tmp_path.rglob("result.json"))
+    run_cli.refused(args, tmp_path, code, words)
 
 
 @pytest.fixture

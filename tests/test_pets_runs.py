@@ -7,6 +7,7 @@ import json
 import shlex
 import textwrap
 from pathlib import Path
+from typing import Any
 
 import pytest
 from typer.testing import CliRunner
@@ -83,14 +84,9 @@ def test_the_learned_reward_path_and_the_sac_baseline(tmp_path: Path) -> None:
     ],
 )
 def test_bad_input_is_refused_before_anything_is_written(
-    tmp_path: Path, args: str, code: int, words: list[str]
+    tmp_path: Path, run_cli: Any, args: str, code: int, words: list[str]
 ) -> None:
-    result = invoke(f"{args} -f {tmp_path}")
-    assert result.exit_code == code, result.output  # type: ignore[attr-defined]
-    for word in words:
-        assert word in result.output  # type: ignore[attr-defined]
-    assert "Traceback" not in result.output  # type: ignore[attr-defined]
-    assert not any(tmp_path.rglob("result.json"))
+    run_cli.refused(args, tmp_path, code, words)
 
 
 @pytest.fixture

@@ -238,6 +238,8 @@ class PetsResult(EnvelopeFromPlan):
                 "time_s": round(e.time_s, 3),
             }
 
+        from rlpick.backends.sb3.report import baseline_json
+
         other = self.baseline
         return {
             **result_envelope("mbrl", self),
@@ -265,19 +267,7 @@ class PetsResult(EnvelopeFromPlan):
                     }
                     for steps, r in self.rounds
                 ],
-                "baseline": None
-                if other is None
-                else {
-                    "algorithm": other.algorithm,
-                    "run_dir": str(other.run_dir),
-                    "final_eval": None if other.final_eval is None else other.final_eval.to_json(),
-                    "best_eval": None if other.best_eval is None else other.best_eval.to_json(),
-                    "time_s": other.time_s,
-                    "evaluations": [
-                        {"timesteps": e.timesteps, "mean": e.mean, "std": e.std}
-                        for e in other.evaluations
-                    ],
-                },
+                "baseline": None if other is None else baseline_json(other),
                 "sample_efficiency": self.sample_efficiency(),
             },
             "hyperparams": {k: {"value": v, "source": p.sources[k]} for k, v in p.params.items()},

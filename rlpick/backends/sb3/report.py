@@ -305,6 +305,20 @@ def training_episodes(files: RunFiles) -> tuple[list[int], list[float]]:
     return steps, [r for _, _, r in episodes]
 
 
+def baseline_json(baseline: Sb3Result) -> dict[str, Any]:
+    """The model-free run drawn beside a model-based one, as its ``result.json`` shows it."""
+    return {
+        "algorithm": baseline.algorithm,
+        "run_dir": str(baseline.run_dir),
+        "final_eval": None if baseline.final_eval is None else baseline.final_eval.to_json(),
+        "best_eval": None if baseline.best_eval is None else baseline.best_eval.to_json(),
+        "time_s": baseline.time_s,
+        "evaluations": [
+            {"timesteps": p.timesteps, "mean": p.mean, "std": p.std} for p in baseline.evaluations
+        ],
+    }
+
+
 def model_summary(
     plan: Any, log: Any, result: Sb3Result, baseline: Sb3Result | None
 ) -> dict[str, Any]:
@@ -314,17 +328,7 @@ def model_summary(
 
     other = efficiency = None
     if baseline is not None:
-        other = {
-            "algorithm": baseline.algorithm,
-            "run_dir": str(baseline.run_dir),
-            "final_eval": None if baseline.final_eval is None else baseline.final_eval.to_json(),
-            "best_eval": None if baseline.best_eval is None else baseline.best_eval.to_json(),
-            "time_s": baseline.time_s,
-            "evaluations": [
-                {"timesteps": p.timesteps, "mean": p.mean, "std": p.std}
-                for p in baseline.evaluations
-            ],
-        }
+        other = baseline_json(baseline)
         efficiency = compare(
             [(p.timesteps, p.mean) for p in result.evaluations],
             [(p.timesteps, p.mean) for p in baseline.evaluations],
