@@ -35,20 +35,28 @@ Objective = Callable[[Tensor], Tensor]
 class CEMConfig:
     """CEM and trajectory-sampling settings.
 
-    The defaults are rlpick's, tuned on Pendulum-v1 for a planning step of a few
-    milliseconds on one CPU core (``benchmarks/mbrl_pets_probe.py`` has the measurement).
-    For comparison, PETS's published settings (mbrl-lib ``conf/algorithm/pets.yaml`` and
-    ``conf/overrides/pets_cartpole_paper_version.yaml``) are population 500, elite ratio 0.1,
-    5 iterations, alpha 0.1, horizon 30 (cartpole) and 20 particles with TS-inf: some 40x the
+    The defaults are rlpick's, chosen on Pendulum-v1 for a planning step of some 25 ms on
+    one CPU core (``benchmarks/mbrl_pets_probe.py`` has the measurement):
+
+    * ``horizon=25``: with the *true* Pendulum dynamics, CEM-MPC at horizon 15 left 1 of 3
+      evaluation episodes hanging at the bottom (population 100 or 200); 20 to 30 swung up
+      all 9. rl-blox's PETS Pendulum-v1 example (``examples/pets_example.py``) plans 25 too.
+    * ``population=100, elites=10`` (PETS's elite ratio 0.1), ``iterations=3``: with the true
+      dynamics 3 iterations did as well as 5, and each iteration is ``horizon`` model calls.
+    * ``particles=5``: one TS-inf particle per member of the 5-member ensemble.
+
+    PETS's published settings, for comparison (mbrl-lib ``conf/algorithm/pets.yaml`` and
+    ``conf/overrides/pets_cartpole_paper_version.yaml``): population 500, elite ratio 0.1,
+    5 iterations, alpha 0.1, horizon 30 (cartpole), 20 particles with TS-inf; some 40x the
     model evaluations per step.
     """
 
-    horizon: int = 15
-    population: int = 400
-    elites: int = 40
-    iterations: int = 5
+    horizon: int = 25
+    population: int = 100
+    elites: int = 10
+    iterations: int = 3
     alpha: float = 0.1  # weight of the previous mean and variance in each update
-    particles: int = 20
+    particles: int = 5  # one per member of PETS's 5-member ensemble
     propagation: Propagation = "ts_inf"
 
     def __post_init__(self) -> None:

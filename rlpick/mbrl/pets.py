@@ -25,10 +25,11 @@ from rlpick.mbrl.known import KNOWN, DoneFn, RewardFn, never_done
 
 #: The model PETS plans through by default: smaller than MBPO's 7 x 4 x 200, because
 #: planning evaluates it population x particles x horizon x iterations times per env step.
-#: Chua et al. used 5 members of 3 (most tasks) or 4 hidden layers of 200-500 units; on
-#: Pendulum-v1 (3-D observation) 5 members of 2 x 64 SiLU units learn the dynamics from
-#: one episode (benchmarks/mbrl_pets_probe.py).
-PETS_ENSEMBLE = EnsembleConfig(members=5, elites=5, hidden=64, layers=2)
+#: mbrl-lib's PETS runs use 4 hidden layers of 200 units
+#: (``conf/dynamics_model/gaussian_mlp_ensemble.yaml``) and PETS 5 members; on Pendulum-v1 (3-D observation) 5 members of 2 x 32 SiLU units learn the dynamics well
+#: enough from one random episode to swing up (benchmarks/mbrl_pets_probe.py), and halve
+#: the planning time of 2 x 64.
+PETS_ENSEMBLE = EnsembleConfig(members=5, elites=5, hidden=32, layers=2, learn_reward=False)
 #: rlpick's CEM defaults for PETS, tuned on Pendulum-v1 (see CEMConfig for the paper's).
 PETS_CEM = CEMConfig()
 
