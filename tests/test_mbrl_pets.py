@@ -30,7 +30,8 @@ def _one_thread() -> Any:
 
 
 def pendulum() -> Any:
-    return gym.make("Pendulum-v1")
+    # 50-step episodes: evaluation episodes are planned step by step, and dominate the time.
+    return gym.make("Pendulum-v1", max_episode_steps=50)
 
 
 @pytest.mark.parametrize("reward", ["known", "learned"])
@@ -43,7 +44,7 @@ def test_a_tiny_run_on_pendulum(reward: str) -> None:
     )
     assert history.steps == trainer.steps == 300  # evaluation steps are not counted
     assert [p.timesteps for p in history.evaluations] == [150, 300]
-    assert all(-2000 < p.mean <= 0 and p.episodes == 1 for p in history.evaluations)
+    assert all(-600 < p.mean <= 0 and p.episodes == 1 for p in history.evaluations)
     assert history.evaluations[0].time_s < history.evaluations[1].time_s
     # Fits after the random steps, then every 100 steps: at 100, 200 and 300.
     assert len(history.rounds) == 3 and [r.rows for r in history.rounds] == [100, 200, 300]
@@ -66,8 +67,8 @@ def test_on_eval_stops_early_and_refits_at_episode_ends() -> None:
     history = trainer.run(1000, eval_every=100, eval_episodes=1, on_eval=stop_at_second)
     assert history.stopped_early and history.steps == 200
     assert len(history.evaluations) == 2
-    # First fit after the 100 random steps, then at the episode end (step 200).
-    assert [r.rows for r in history.rounds] == [100, 200]
+    # First fit after the 100 random steps, then at every (50-step) episode end.
+    assert [r.rows for r in history.rounds] == [100, 150, 200]
 
 
 def test_a_terminating_env_with_its_known_termination() -> None:
