@@ -92,10 +92,11 @@ run:
     presets:
       Pendulum-v1:
         source: >-
-          rlpick default, not tuned: planner and model sizes chosen to plan a step well under
-          0.1 s on one CPU core (the paper has no Pendulum; horizon 15 as in mbrl-lib's
-          Pendulum example).
+          rlpick default, not tuned per env: the backend's defaults (horizon 25, population
+          100, 3 CEM iterations, 5 TS-inf particles through 5 members of 2x32 units, as
+          rl-blox's Pendulum example plans 25 steps) chosen for a planning step of some 25 ms
+          on one CPU core; the paper has no Pendulum (benchmarks/mbrl.py).
         tuned: false
         values:
-          timesteps: 2000
-          eval_freq: 200
+          timesteps: 1500
+          eval_freq: 250

@@ -293,7 +293,7 @@ def pets_config(params: Mapping[str, Any], reward: Source, termination: Source) 
         hidden=params["model_hidden"],
         layers=params["model_layers"],
         learning_rate=params["model_lr"],
-        max_epochs=params["model_max_epochs"],
+        max_epochs=params["model_max_epochs"] or None,
         learn_reward=reward.kind == "learned",
     )
     cem = CEMConfig(
@@ -308,7 +308,7 @@ def pets_config(params: Mapping[str, Any], reward: Source, termination: Source) 
         ensemble=ensemble,
         cem=cem,
         random_steps=params["random_steps"],
-        train_every=params["train_every"],
+        train_every=params["train_every"] or None,
         reward="learned" if reward.kind == "learned" else "known",
         done="never" if termination.kind == "never" else "known",
     )

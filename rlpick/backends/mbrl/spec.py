@@ -17,7 +17,9 @@ from rlpick.values import Check
 if TYPE_CHECKING:
     from rlpick.catalog import RunSpec
 
-PETS_DEFAULT = "rlpick default (PETS paper, Chua et al. 2018, where it gives one)"
+PETS_DEFAULT = (
+    "rlpick default (tuned on Pendulum-v1; rlpick.mbrl.cem.CEMConfig compares the paper's)"
+)
 
 
 @dataclass(frozen=True)
@@ -38,30 +40,31 @@ def _real(
     return Check("real", help_text, ge=ge, gt=gt, lt=lt)
 
 
-#: Every key with its default. The planner's defaults are set so that PETS reaches a good
-#: Pendulum return in a few episodes on one CPU core (benchmarks/mbrl.py).
+#: Every key with its default: rlpick.mbrl's PETS defaults, tuned on Pendulum-v1 for a
+#: planning step of some 25 ms on one CPU core (benchmarks/mbrl_pets_probe.py; the
+#: docstring of rlpick.mbrl.cem.CEMConfig compares them with the paper's).
 KEYS: dict[str, Key] = {
-    # the dynamics ensemble (rlpick.mbrl.ensemble.EnsembleConfig)
+    # the dynamics ensemble (rlpick.mbrl.ensemble.EnsembleConfig; rlpick.mbrl.pets.PETS_ENSEMBLE)
     "ensemble_size": Key(5, _int("members of the dynamics ensemble")),
     "elites": Key(5, _int("members used for planning: the best on held-out data")),
-    "model_hidden": Key(200, _int("units per hidden layer of each member")),
-    "model_layers": Key(3, _int("hidden layers of each member")),
+    "model_hidden": Key(32, _int("units per hidden layer of each member")),
+    "model_layers": Key(2, _int("hidden layers of each member")),
     "model_lr": Key(1.0e-3, _real("learning rate of the dynamics ensemble", gt=0)),
     "model_max_epochs": Key(
-        50, _int("most training epochs per refit (early stopping may end sooner)")
+        0, _int("most training epochs per refit; 0: until 5 epochs bring no improvement", ge=0)
     ),
     # the planner (rlpick.mbrl.cem.CEMConfig)
-    "horizon": Key(15, _int("planning horizon in steps")),
-    "population": Key(400, _int("action sequences sampled per CEM iteration")),
-    "cem_elites": Key(40, _int("best sequences that refit the sampling distribution")),
-    "iterations": Key(5, _int("CEM iterations per step")),
-    "alpha": Key(
-        0.1, _real("smoothing of the sampling distribution between iterations", ge=0, lt=1)
-    ),
-    "particles": Key(20, _int("TS-inf particles per action sequence (each bound to one member)")),
+    "horizon": Key(25, _int("planning horizon in steps")),
+    "population": Key(100, _int("action sequences sampled per CEM iteration")),
+    "cem_elites": Key(10, _int("best sequences that refit the sampling distribution")),
+    "iterations": Key(3, _int("CEM iterations per step")),
+    "alpha": Key(0.1, _real("weight of the previous distribution in each CEM update", ge=0, lt=1)),
+    "particles": Key(5, _int("TS-inf particles per action sequence, each bound to one member")),
     # the loop (rlpick.mbrl.pets.PetsConfig)
-    "random_steps": Key(200, _int("random-action steps before the first model fit", ge=0)),
-    "train_every": Key(200, _int("env steps between refits of the model")),
+    "random_steps": Key(200, _int("random-action steps before the first model fit")),
+    "train_every": Key(
+        0, _int("env steps between model refits; 0: at the end of every episode (PETS)", ge=0)
+    ),
 }
 #: Budget keys a run block may set as well (they have their own flags).
 BUDGET = {
