@@ -29,7 +29,11 @@ from rlpick.mbrl.known import KNOWN, DoneFn, RewardFn, never_done
 #: (``conf/dynamics_model/gaussian_mlp_ensemble.yaml``) and PETS 5 members; on Pendulum-v1 (3-D observation) 5 members of 2 x 32 SiLU units learn the dynamics well
 #: enough from one random episode to swing up (benchmarks/mbrl_pets_probe.py), and halve
 #: the planning time of 2 x 64.
-PETS_ENSEMBLE = EnsembleConfig(members=5, elites=5, hidden=32, layers=2, learn_reward=False)
+# patience 20 (MBPO uses 5): on seed 1 the patience-5 model plateaued at a mean evaluation
+# return of -202..-206 over 5 episodes for 2,000 steps; patience 20 reached -179 at 1,600.
+PETS_ENSEMBLE = EnsembleConfig(
+    members=5, elites=5, hidden=32, layers=2, patience=20, learn_reward=False
+)
 #: rlpick's CEM defaults for PETS, tuned on Pendulum-v1 (see CEMConfig for the paper's).
 PETS_CEM = CEMConfig()
 
