@@ -294,6 +294,7 @@ def pets_config(params: Mapping[str, Any], reward: Source, termination: Source) 
         layers=params["model_layers"],
         learning_rate=params["model_lr"],
         max_epochs=params["model_max_epochs"] or None,
+        patience=params["model_patience"],
         learn_reward=reward.kind == "learned",
     )
     cem = CEMConfig(

@@ -51,7 +51,11 @@ KEYS: dict[str, Key] = {
     "model_layers": Key(2, _int("hidden layers of each member")),
     "model_lr": Key(1.0e-3, _real("learning rate of the dynamics ensemble", gt=0)),
     "model_max_epochs": Key(
-        0, _int("most training epochs per refit; 0: until 5 epochs bring no improvement", ge=0)
+        0,
+        _int("most training epochs per refit; 0: until model_patience epochs bring no gain", ge=0),
+    ),
+    "model_patience": Key(
+        20, _int("epochs without a gain in held-out likelihood that end a refit")
     ),
     # the planner (rlpick.mbrl.cem.CEMConfig)
     "horizon": Key(25, _int("planning horizon in steps")),
