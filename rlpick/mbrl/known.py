@@ -11,7 +11,6 @@ A user's own function is named ``module:function`` and loaded by :func:`load_fun
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -19,7 +18,7 @@ from typing import Any
 import torch
 from torch import Tensor
 
-from rlpick.errors import UsageError
+from rlpick.callables import load_callable
 
 RewardFn = Callable[[Tensor, Tensor, Tensor], Tensor]
 DoneFn = Callable[[Tensor, Tensor, Tensor], Tensor]
@@ -110,26 +109,9 @@ def load_function(spec: str, *, flag: str = "--reward", signature: str = "") -> 
     ``flag`` names the option in the messages; ``signature`` (e.g. ``f(obs, act, next_obs)
     -> Tensor[N]``) tells the user what the function must look like.
     """
-    module_name, sep, attr = spec.partition(":")
-    shape = f"; it must be callable as {signature}" if signature else ""
-    if not sep or not module_name or not attr:
-        raise UsageError(
-            f"{flag} {spec!r}: expected module:function",
-            hint=f"for example {flag} myenv_model:reward (myenv_model.py on PYTHONPATH){shape}",
-        )
-    try:
-        module = importlib.import_module(module_name)
-    except ImportError as exc:
-        raise UsageError(
-            f"{flag} {spec!r}: cannot import module {module_name!r}: {exc}",
-            hint="make sure the module is on PYTHONPATH (run from its folder or pip install it)",
-        ) from None
-    fn = getattr(module, attr, None)
-    if fn is None:
-        raise UsageError(f"{flag} {spec!r}: module {module_name!r} has no attribute {attr!r}")
-    if not callable(fn):
-        raise UsageError(
-            f"{flag} {spec!r}: {attr!r} is a {type(fn).__name__}, not a function",
-            hint=f"give a function{shape}" if shape else None,
-        )
-    return fn  # type: ignore[no-any-return]
+    return load_callable(
+        spec,
+        flag=flag,
+        example=f"myenv_model:{flag.removeprefix('--')}",
+        signature=signature or "f(obs, act, next_obs) -> a tensor with one value per row",
+    )

@@ -9,12 +9,12 @@ the agent to seek the cost.
 
 from __future__ import annotations
 
-import importlib
 import math
 from collections.abc import Callable
 from typing import Any
 
-from rlpick.errors import RlpickError, UsageError
+from rlpick.callables import load_callable
+from rlpick.errors import RlpickError
 
 CostFn = Callable[[Any, Any, Any], float]
 
@@ -27,28 +27,12 @@ COST_HINT = (
 
 def load_cost_function(spec: str) -> CostFn:
     """The callable that ``module:function`` names; a clear error when it is not one."""
-    module_name, sep, attr = spec.partition(":")
-    if not sep or not module_name or not attr:
-        raise UsageError(
-            f"--cost {spec!r}: expected module:function",
-            hint="for example --cost mycosts:speed_cost (mycosts.py on PYTHONPATH)",
-        )
-    try:
-        module = importlib.import_module(module_name)
-    except ImportError as exc:
-        raise UsageError(
-            f"--cost {spec!r}: cannot import module {module_name!r}: {exc}",
-            hint="make sure the module is on PYTHONPATH (run from its folder or pip install it)",
-        ) from None
-    fn = getattr(module, attr, None)
-    if fn is None:
-        raise UsageError(f"--cost {spec!r}: module {module_name!r} has no attribute {attr!r}")
-    if not callable(fn):
-        raise UsageError(
-            f"--cost {spec!r}: {attr!r} is a {type(fn).__name__}, not a function",
-            hint="it must be callable as f(observation, action, next_observation) -> float",
-        )
-    return fn  # type: ignore[no-any-return]
+    return load_callable(
+        spec,
+        flag="--cost",
+        example="mycosts:speed_cost",
+        signature="f(observation, action, next_observation) -> float",
+    )
 
 
 def checked_cost(value: Any, source: str) -> float:
