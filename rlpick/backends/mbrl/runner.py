@@ -26,7 +26,7 @@ import yaml
 from rlpick.backends.api import Reporter, RunRequest, Status
 from rlpick.backends.envelope import result_envelope, versions
 from rlpick.backends.mbrl import BACKEND
-from rlpick.backends.mbrl.spec import BUDGET, KEYS, PETS_DEFAULT, defaults
+from rlpick.backends.mbrl.spec import BUDGET, PETS_DEFAULT, TABLE, defaults
 from rlpick.backends.shared import EnvelopeFromPlan, torch_threads
 from rlpick.envs import EnvFactory, EnvTarget, action_kind, build, resolve, reward_threshold
 from rlpick.errors import RlpickError, UsageError
@@ -99,21 +99,6 @@ def _probe(factory: EnvFactory, name: str) -> tuple[str | None, float | None, st
     return kind, threshold, str(obs)
 
 
-def _layer(
-    params: dict[str, Any], sources: dict[str, str], values: Mapping[str, Any], label: str
-) -> None:
-    for key, value in values.items():
-        check = KEYS[key].check if key in KEYS else BUDGET.get(key)
-        if check is None:
-            known = ", ".join(sorted({*KEYS, *BUDGET}))
-            raise UsageError(f"{label}: {key!r} is not a setting of pets", hint=f"known: {known}")
-        try:
-            params[key] = check.apply(value)
-        except ValueError as exc:
-            raise UsageError(f"{label}: {key} {exc}") from None
-        sources[key] = label
-
-
 def plan(request: RunRequest) -> Plan:
     """Check the env, every setting, the reward and termination sources and the baseline."""
     target = resolve(request.target)
@@ -126,10 +111,10 @@ def plan(request: RunRequest) -> Plan:
     spec = request.spec
     preset_key = next((k for k in (target.env_id, target.name) if k and k in spec.presets), None)
     preset = spec.presets[preset_key] if preset_key else None
-    _layer(params, sources, spec.defaults, f"{entry} run.defaults")
+    TABLE.layer(params, sources, spec.defaults, f"{entry} run.defaults")
     if preset is not None:
-        _layer(params, sources, preset.values, f"preset {preset_key}")
-    _layer(params, sources, request.option("hyperparam") or {}, "--hyperparam")
+        TABLE.layer(params, sources, preset.values, f"preset {preset_key}")
+    TABLE.layer(params, sources, request.option("hyperparam") or {}, "--hyperparam")
     for key in BUDGET:
         if request.option(key) is not None:
             params[key], sources[key] = request.option(key), f"--{key.replace('_', '-')}"

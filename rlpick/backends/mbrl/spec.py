@@ -7,12 +7,12 @@ shared ensemble is configured the same way on both backends.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from rlpick.backends.api import SpecProblem
-from rlpick.values import Check
+from rlpick.backends.keytable import BUDGET, Key, KeyTable
+from rlpick.backends.keytable import int_check as _int
+from rlpick.backends.keytable import real_check as _real
 
 if TYPE_CHECKING:
     from rlpick.catalog import RunSpec
@@ -20,24 +20,6 @@ if TYPE_CHECKING:
 PETS_DEFAULT = (
     "rlpick default (tuned on Pendulum-v1; rlpick.mbrl.cem.CEMConfig compares the paper's)"
 )
-
-
-@dataclass(frozen=True)
-class Key:
-    """One run-block key: its default, its check and what it means."""
-
-    default: Any
-    check: Check
-
-
-def _int(help_text: str, ge: float = 1) -> Check:
-    return Check("int", help_text, ge=ge)
-
-
-def _real(
-    help_text: str, *, ge: float | None = None, gt: float | None = None, lt: float | None = None
-) -> Check:
-    return Check("real", help_text, ge=ge, gt=gt, lt=lt)
 
 
 #: Every key with its default: rlpick.mbrl's PETS defaults, tuned on Pendulum-v1 for a
@@ -66,41 +48,14 @@ KEYS: dict[str, Key] = {
         0, _int("env steps between model refits; 0: at the end of every episode (PETS)", ge=0)
     ),
 }
-#: Budget keys a run block may set as well (they have their own flags).
-BUDGET = {
-    "timesteps": _int("training budget in env steps"),
-    "eval_freq": _int("evaluate every N env steps"),
-    "eval_episodes": _int("episodes per evaluation"),
-}
+TABLE = KeyTable("pets", KEYS, BUDGET)
 
 
 def defaults() -> dict[str, Any]:
-    return {k: key.default for k, key in KEYS.items()}
-
-
-def problems_in(values: Mapping[str, Any]) -> list[tuple[str, str]]:
-    """(key, message) for each unknown key or bad value."""
-    found = []
-    for name, value in values.items():
-        check = KEYS[name].check if name in KEYS else BUDGET.get(name)
-        if check is None:
-            known = ", ".join(sorted({*KEYS, *BUDGET}))
-            found.append((name, f"unknown key for pets (known: {known})"))
-            continue
-        try:
-            check.apply(value)
-        except ValueError as exc:
-            found.append((name, str(exc)))
-    return found
+    return TABLE.defaults()
 
 
 def check_spec(algorithm_id: str, spec: RunSpec) -> list[SpecProblem]:
     if algorithm_id != "pets":
         return [SpecProblem("runner", f"the mbrl backend runs pets only, not {algorithm_id!r}")]
-    blocks = [("defaults", spec.defaults)]
-    blocks += [(f"presets.{env}.values", preset.values) for env, preset in spec.presets.items()]
-    return [
-        SpecProblem(f"{where}.{key}", message)
-        for where, values in blocks
-        for key, message in problems_in(values)
-    ]
+    return TABLE.spec_problems(spec)

@@ -1,0 +1,108 @@
+"""A backend's flat table of run-block keys: defaults, checks, and settings in layers.
+
+Light (no torch). A catalog run block's ``defaults`` and presets and ``-p key=value`` all
+name keys of one table, so they read alike; ``layer`` applies one source of values and
+records where each value came from. Used by the mbrl (PETS) and dreamer backends.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from rlpick.backends.api import SpecProblem
+from rlpick.errors import UsageError
+from rlpick.values import Check
+
+if TYPE_CHECKING:
+    from rlpick.catalog import RunSpec
+
+
+@dataclass(frozen=True)
+class Key:
+    """One run-block key: its default, its check and what it means."""
+
+    default: Any
+    check: Check
+
+
+def int_check(help_text: str, ge: float = 1) -> Check:
+    return Check("int", help_text, ge=ge)
+
+
+def real_check(
+    help_text: str, *, ge: float | None = None, gt: float | None = None, lt: float | None = None
+) -> Check:
+    return Check("real", help_text, ge=ge, gt=gt, lt=lt)
+
+
+#: Budget keys a run block may set as well (they have their own flags).
+BUDGET = {
+    "timesteps": int_check("training budget in env steps"),
+    "eval_freq": int_check("evaluate every N env steps"),
+    "eval_episodes": int_check("episodes per evaluation"),
+}
+
+
+@dataclass(frozen=True)
+class KeyTable:
+    """The keys of one algorithm (``name`` in messages) plus the budget keys."""
+
+    name: str
+    keys: Mapping[str, Key]
+    budget: Mapping[str, Check]
+
+    def defaults(self) -> dict[str, Any]:
+        return {k: key.default for k, key in self.keys.items()}
+
+    def check_of(self, name: str) -> Check | None:
+        return self.keys[name].check if name in self.keys else self.budget.get(name)
+
+    def known(self) -> str:
+        return ", ".join(sorted({*self.keys, *self.budget}))
+
+    def problems_in(self, values: Mapping[str, Any]) -> list[tuple[str, str]]:
+        """(key, message) for each unknown key or bad value."""
+        found = []
+        for name, value in values.items():
+            check = self.check_of(name)
+            if check is None:
+                found.append((name, f"unknown key for {self.name} (known: {self.known()})"))
+                continue
+            try:
+                check.apply(value)
+            except ValueError as exc:
+                found.append((name, str(exc)))
+        return found
+
+    def spec_problems(self, spec: RunSpec) -> list[SpecProblem]:
+        """Every problem in a run block's defaults and presets."""
+        blocks = [("defaults", spec.defaults)]
+        blocks += [(f"presets.{env}.values", p.values) for env, p in spec.presets.items()]
+        return [
+            SpecProblem(f"{where}.{key}", message)
+            for where, values in blocks
+            for key, message in self.problems_in(values)
+        ]
+
+    def layer(
+        self,
+        params: dict[str, Any],
+        sources: dict[str, str],
+        values: Mapping[str, Any],
+        label: str,
+    ) -> None:
+        """Apply ``values`` (from ``label``) over ``params``; a bad one is a UsageError."""
+        for key, value in values.items():
+            check = self.check_of(key)
+            if check is None:
+                raise UsageError(
+                    f"{label}: {key!r} is not a setting of {self.name}",
+                    hint=f"known: {self.known()}",
+                )
+            try:
+                params[key] = check.apply(value)
+            except ValueError as exc:
+                raise UsageError(f"{label}: {key} {exc}") from None
+            sources[key] = label
