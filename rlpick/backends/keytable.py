@@ -16,7 +16,9 @@ from rlpick.errors import UsageError
 from rlpick.values import Check
 
 if TYPE_CHECKING:
-    from rlpick.catalog import RunSpec
+    from rlpick.backends.api import RunRequest
+    from rlpick.catalog import RunPreset, RunSpec
+    from rlpick.envs import EnvTarget
 
 
 @dataclass(frozen=True)
@@ -43,6 +45,16 @@ BUDGET = {
     "eval_freq": int_check("evaluate every N env steps"),
     "eval_episodes": int_check("episodes per evaluation"),
 }
+
+
+@dataclass(frozen=True)
+class Layered:
+    """Settings after every layer, each with the label of where its value came from."""
+
+    params: dict[str, Any]
+    sources: dict[str, str]
+    preset_key: str | None
+    preset: RunPreset | None
 
 
 @dataclass(frozen=True)
@@ -106,3 +118,29 @@ class KeyTable:
             except ValueError as exc:
                 raise UsageError(f"{label}: {key} {exc}") from None
             sources[key] = label
+
+    def layered(
+        self,
+        request: RunRequest,
+        target: EnvTarget,
+        *,
+        entry: str,
+        default_label: str,
+        budget: int,
+    ) -> Layered:
+        """rlpick's defaults (and ``budget`` timesteps) < the catalog ``entry``'s run.defaults
+        < its preset for the env < ``--hyperparam`` < the budget flags."""
+        params: dict[str, Any] = {**self.defaults(), "timesteps": budget}
+        sources = dict.fromkeys(params, default_label)
+        spec = request.spec
+        keys = (target.env_id, target.name)
+        preset_key = next((k for k in keys if k and k in spec.presets), None)
+        preset = spec.presets[preset_key] if preset_key else None
+        self.layer(params, sources, spec.defaults, f"{entry} run.defaults")
+        if preset is not None:
+            self.layer(params, sources, preset.values, f"preset {preset_key}")
+        self.layer(params, sources, request.option("hyperparam") or {}, "--hyperparam")
+        for key in self.budget:
+            if request.option(key) is not None:
+                params[key], sources[key] = request.option(key), f"--{key.replace('_', '-')}"
+        return Layered(params, sources, preset_key, preset)

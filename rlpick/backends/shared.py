@@ -59,3 +59,17 @@ class EnvelopeFromPlan:
     @property
     def versions(self) -> dict[str, str]:
         return self.found_versions
+
+
+class EvaluationsMixin:
+    """``best_eval`` and ``last_eval`` of a result's ``evaluations`` (points with ``mean``)."""
+
+    evaluations: tuple[Any, ...]
+
+    @property
+    def best_eval(self) -> Any:
+        return max(self.evaluations, key=lambda p: p.mean, default=None)
+
+    @property
+    def last_eval(self) -> Any:
+        return self.evaluations[-1] if self.evaluations else None

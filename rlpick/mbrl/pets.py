@@ -69,6 +69,22 @@ class EvalPoint:
     time_s: float  # wall clock since the run started, at the end of this evaluation
     duration_s: float  # how long this evaluation took (not training time)
 
+    @classmethod
+    def measured(
+        cls, returns: list[float], *, timesteps: int, started: float, began: float
+    ) -> EvalPoint:
+        """The point of ``returns``, timed from the run's ``started`` and the evaluation's
+        ``began`` (``time.perf_counter()`` values)."""
+        now = time.perf_counter()
+        return cls(
+            timesteps=timesteps,
+            mean=float(np.mean(returns)),
+            std=float(np.std(returns)),
+            episodes=len(returns),
+            time_s=now - started,
+            duration_s=now - began,
+        )
+
 
 @dataclass(frozen=True)
 class PetsHistory:
@@ -299,11 +315,6 @@ class PetsTrainer:
         eval_started = time.perf_counter()
         controller = self.controller(seed=self.seed + 10_000)
         returns = evaluate(self.make_env, controller, episodes, seed=self.seed + 10_000)
-        return EvalPoint(
-            timesteps=self.steps,
-            mean=float(np.mean(returns)),
-            std=float(np.std(returns)),
-            episodes=episodes,
-            time_s=time.perf_counter() - started,
-            duration_s=time.perf_counter() - eval_started,
+        return EvalPoint.measured(
+            list(returns), timesteps=self.steps, started=started, began=eval_started
         )

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
+from typing import Any
 
 from rich.markup import escape
 from rich.table import Table
@@ -16,3 +17,13 @@ def summary_table(title: str, rows: Iterable[tuple[str, str]]) -> Table:
     for what, value in rows:
         table.add_row(what, escape(value))
     return table
+
+
+def eval_point_text(point: Any) -> str:
+    """``mean ± std (N episodes, at T steps)`` of an evaluation point, ``-`` for none."""
+    if point is None:
+        return "-"
+    return (
+        f"{point.mean:.2f} ± {point.std:.2f} ({point.episodes} episodes, "
+        f"at {point.timesteps:,} steps)"
+    )

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from rich.markup import escape
 from rich.table import Table
 
 from rlpick.backends.sb3.render import model_rows
+from rlpick.render.tables import eval_point_text
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -34,15 +35,6 @@ def render_plan(plan: Plan, console: Console) -> None:
         console.print(f"[yellow]note:[/] {escape(note)}")
 
 
-def _point(point: Any) -> str:
-    if point is None:
-        return "-"
-    return (
-        f"{point.mean:.2f} ± {point.std:.2f} ({point.episodes} episodes, "
-        f"at {point.timesteps:,} steps)"
-    )
-
-
 def render(result: PetsResult, console: Console) -> None:
     data = result.to_json()
     table = _table(f"pets on {result.plan.env_name}")
@@ -57,8 +49,8 @@ def render(result: PetsResult, console: Console) -> None:
             f"{result.time_s:.1f} s"
             + ("" if seconds is None else f" ({1000 * seconds:.0f} ms of planning per step)"),
         ),
-        ("last evaluation", _point(result.last_eval)),
-        ("best evaluation", _point(result.best_eval)),
+        ("last evaluation", eval_point_text(result.last_eval)),
+        ("best evaluation", eval_point_text(result.best_eval)),
     ]
     preset = result.plan.preset
     rows.append(

@@ -26,8 +26,8 @@ import yaml
 from rlpick.backends.api import Reporter, RunRequest, Status
 from rlpick.backends.envelope import result_envelope, versions
 from rlpick.backends.mbrl import BACKEND
-from rlpick.backends.mbrl.spec import BUDGET, PETS_DEFAULT, TABLE, defaults
-from rlpick.backends.shared import EnvelopeFromPlan, torch_threads
+from rlpick.backends.mbrl.spec import PETS_DEFAULT, TABLE
+from rlpick.backends.shared import EnvelopeFromPlan, EvaluationsMixin, torch_threads
 from rlpick.envs import EnvFactory, EnvTarget, action_kind, build, resolve, reward_threshold
 from rlpick.errors import RlpickError, UsageError
 from rlpick.mbrl.efficiency import compare
@@ -105,19 +105,12 @@ def plan(request: RunRequest) -> Plan:
     factory = EnvFactory.for_target(target, dict(request.option("env_kwargs") or {}))
     kind, threshold, _ = _probe(factory, target.name)
 
-    params: dict[str, Any] = {**defaults(), "timesteps": DEFAULT_BUDGET}
-    sources = dict.fromkeys(params, PETS_DEFAULT)
     entry = "catalog/algorithms/pets.yaml"
-    spec = request.spec
-    preset_key = next((k for k in (target.env_id, target.name) if k and k in spec.presets), None)
-    preset = spec.presets[preset_key] if preset_key else None
-    TABLE.layer(params, sources, spec.defaults, f"{entry} run.defaults")
-    if preset is not None:
-        TABLE.layer(params, sources, preset.values, f"preset {preset_key}")
-    TABLE.layer(params, sources, request.option("hyperparam") or {}, "--hyperparam")
-    for key in BUDGET:
-        if request.option(key) is not None:
-            params[key], sources[key] = request.option(key), f"--{key.replace('_', '-')}"
+    settings = TABLE.layered(
+        request, target, entry=entry, default_label=PETS_DEFAULT, budget=DEFAULT_BUDGET
+    )
+    params, sources = settings.params, settings.sources
+    preset_key, preset = settings.preset_key, settings.preset
     for small, large in (("elites", "ensemble_size"), ("cem_elites", "population")):
         if params[small] > params[large]:
             raise UsageError(
@@ -180,7 +173,7 @@ def plan(request: RunRequest) -> Plan:
 
 # -- the result ----------------------------------------------------------------------------
 @dataclass(frozen=True)
-class PetsResult(EnvelopeFromPlan):
+class PetsResult(EvaluationsMixin, EnvelopeFromPlan):
     plan: Plan
     run_dir: Path | None
     status: Status
@@ -192,14 +185,6 @@ class PetsResult(EnvelopeFromPlan):
     baseline: Any = None  # the baseline's Sb3Result
     files: tuple[str, ...] = ()
     found_versions: dict[str, str] = field(default_factory=dict)
-
-    @property
-    def best_eval(self) -> Any:
-        return max(self.evaluations, key=lambda p: p.mean, default=None)
-
-    @property
-    def last_eval(self) -> Any:
-        return self.evaluations[-1] if self.evaluations else None
 
     def sample_efficiency(self) -> dict[str, Any] | None:
         if self.baseline is None:
