@@ -95,3 +95,25 @@ related:
   - id: td_mpc2
     relation: alternative_to
     note: Decoder-free latent model with planning, strong on continuous control.
+run:
+  - runner: dreamer
+    note: >-
+      TorchRL's DreamerV3 library classes (torchrl>=0.15: RSSM with categorical latents,
+      symlog, two-hot heads, return normalisation, slow critic) wired by rlpick.dreamer for
+      state vectors and continuous actions, with MLP encoder and decoder and models far
+      smaller than the paper's, on CPU. Needs the dreamer extra in its own env (it conflicts
+      with the marl extra).
+    defaults:
+      timesteps: 10000
+    presets:
+      Pendulum-v1:
+        source: >-
+          rlpick default, not tuned: small models so that an update takes about 0.3 s on one
+          CPU core (hidden 64, latent 4x4 + 32, 48 updates per 200 env steps). The same
+          settings did not solve Pendulum in 15,000 steps (final evaluation about -1,170, where
+          -200 is good), so read it as a working baseline, not a recommended configuration.
+        tuned: false
+        values:
+          timesteps: 6000
+          eval_freq: 1000
+          eval_episodes: 3

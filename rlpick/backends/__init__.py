@@ -30,6 +30,7 @@ BACKENDS: dict[str, str] = {
     "imitation": "rlpick.backends.imitation",
     "marl": "rlpick.backends.marl",
     "mbrl": "rlpick.backends.mbrl",
+    "dreamer": "rlpick.backends.dreamer",
 }
 
 #: Top-level ``rlpick`` commands that backends add -> the backends that add to them (a
