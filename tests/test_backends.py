@@ -84,9 +84,37 @@ SMOKE: dict[str, list[str]] = {
         "-p",
         "model_max_epochs=2",
     ],
+    "dreamer": [
+        "dreamerv3",
+        "Pendulum-v1",
+        "-n",
+        "60",
+        "--eval-episodes",
+        "1",
+        "--env-kwargs",
+        "max_episode_steps=30",
+        "-p",
+        "hidden=16",
+        "-p",
+        "rnn_hidden=8",
+        "-p",
+        "batch_size=2",
+        "-p",
+        "seq_len=8",
+        "-p",
+        "frames_per_batch=30",
+        "-p",
+        "updates_per_batch=1",
+    ],
 }
-#: Backends whose smoke run needs an optional extra: backend -> the module that provides it.
-EXTRAS = {"rllib": "ray.rllib", "tianshou": "tianshou", "marl": "benchmarl"}
+#: Backends whose smoke run needs an optional extra: backend -> the module that provides it
+#: (a submodule when an older release of the package lacks it: torchrl<0.15 has no DreamerV3).
+EXTRAS = {
+    "rllib": "ray.rllib",
+    "tianshou": "tianshou",
+    "marl": "benchmarl",
+    "dreamer": "torchrl.objectives.dreamer_v3",
+}
 SLOW = {"rllib"}  # starts Ray: ~30 s
 
 
@@ -200,6 +228,17 @@ def test_the_published_schema_is_the_envelope_schema() -> None:
     jsonschema.Draft202012Validator.check_schema(SCHEMA)
 
 
+def _installed(module: str) -> bool:
+    """Whether ``module`` can be found; its parent packages are imported only when the
+    top-level one is installed (``ray.rllib`` needs ``import ray`` to be looked up)."""
+    if importlib.util.find_spec(module.partition(".")[0]) is None:
+        return False
+    try:
+        return importlib.util.find_spec(module) is not None
+    except ImportError:
+        return False
+
+
 def _smoke_params() -> list[Any]:
     params = []
     for key in KEYS:
@@ -213,7 +252,7 @@ def test_a_tiny_run_succeeds_and_its_json_and_result_file_fit_the_schema(
     key: str, tmp_path: Path
 ) -> None:
     extra = EXTRAS.get(key)
-    if extra is not None and importlib.util.find_spec(extra.partition(".")[0]) is None:
+    if extra is not None and not _installed(extra):
         pytest.skip(f"the {key} backend's optional extra ({extra}) is not installed")
     result = CliRunner().invoke(app, ["run", *SMOKE[key], "-f", str(tmp_path), "--json"])
     assert result.exit_code == 0, result.output
