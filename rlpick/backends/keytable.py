@@ -144,3 +144,19 @@ class KeyTable:
             if request.option(key) is not None:
                 params[key], sources[key] = request.option(key), f"--{key.replace('_', '-')}"
         return Layered(params, sources, preset_key, preset)
+
+
+def settings_json(plan: Any) -> dict[str, Any]:
+    """The result fields of a plan's settings: each value with its source, the preset, the
+    evaluation schedule and the plan's notes (``plan`` has ``params``, ``sources``,
+    ``preset_key``, ``preset``, ``eval_freq``, ``eval_episodes`` and ``notes``)."""
+    preset = plan.preset
+    return {
+        "hyperparams": {k: {"value": v, "source": plan.sources[k]} for k, v in plan.params.items()},
+        "preset": None
+        if preset is None
+        else {"env": plan.preset_key, "tuned": preset.tuned, "source": preset.source},
+        "eval_freq": plan.eval_freq,
+        "eval_episodes": plan.eval_episodes,
+        "notes": list(plan.notes),
+    }

@@ -24,6 +24,7 @@ from rlpick.backends.api import Reporter, RunRequest, Status
 from rlpick.backends.dreamer import BACKEND
 from rlpick.backends.dreamer.spec import DREAMER_DEFAULT, TABLE
 from rlpick.backends.envelope import result_envelope, versions
+from rlpick.backends.keytable import settings_json
 from rlpick.backends.shared import EnvelopeFromPlan, EvaluationsMixin, torch_threads
 from rlpick.envs import EnvFactory, EnvTarget, action_kind, build, resolve, reward_threshold
 from rlpick.errors import MissingDependencyError, RlpickError, UsageError
@@ -84,7 +85,8 @@ class Plan:
         return self.target.name
 
     def make_env(self) -> Any:
-        """A gymnasium env of the target (creation errors made clear by ``build``)."""
+        """A callable that builds a gymnasium env of the target (errors made clear by
+        ``build``)."""
         return partial(build, self.factory, self.env_name)
 
 
@@ -219,13 +221,7 @@ class DreamerResult(EvaluationsMixin, EnvelopeFromPlan):
             "best_eval": point(self.best_eval),
             "evaluations": [point(e) for e in self.evaluations],
             "losses": [{"timesteps": steps, **losses} for steps, losses in self.losses],
-            "hyperparams": {k: {"value": v, "source": p.sources[k]} for k, v in p.params.items()},
-            "preset": None
-            if p.preset is None
-            else {"env": p.preset_key, "tuned": p.preset.tuned, "source": p.preset.source},
-            "eval_freq": p.eval_freq,
-            "eval_episodes": p.eval_episodes,
-            "notes": list(p.notes),
+            **settings_json(p),
         }
 
 

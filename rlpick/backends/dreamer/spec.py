@@ -9,7 +9,7 @@ steps, learning rate 1e-4 after 100 warm-up updates), not tuned.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from rlpick.backends.api import SpecProblem
 from rlpick.backends.keytable import BUDGET, Key, KeyTable, int_check, real_check
@@ -54,7 +54,3 @@ def check_spec(algorithm_id: str, spec: RunSpec) -> list[SpecProblem]:
             SpecProblem("runner", f"the dreamer backend runs dreamerv3 only, not {algorithm_id!r}")
         ]
     return TABLE.spec_problems(spec)
-
-
-def defaults() -> dict[str, Any]:
-    return TABLE.defaults()

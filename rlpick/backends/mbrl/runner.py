@@ -25,6 +25,7 @@ import yaml
 
 from rlpick.backends.api import Reporter, RunRequest, Status
 from rlpick.backends.envelope import result_envelope, versions
+from rlpick.backends.keytable import settings_json
 from rlpick.backends.mbrl import BACKEND
 from rlpick.backends.mbrl.spec import PETS_DEFAULT, TABLE
 from rlpick.backends.shared import EnvelopeFromPlan, EvaluationsMixin, torch_threads
@@ -240,13 +241,7 @@ class PetsResult(EvaluationsMixin, EnvelopeFromPlan):
                 "baseline": None if other is None else baseline_json(other),
                 "sample_efficiency": self.sample_efficiency(),
             },
-            "hyperparams": {k: {"value": v, "source": p.sources[k]} for k, v in p.params.items()},
-            "preset": None
-            if p.preset is None
-            else {"env": p.preset_key, "tuned": p.preset.tuned, "source": p.preset.source},
-            "eval_freq": p.eval_freq,
-            "eval_episodes": p.eval_episodes,
-            "notes": list(p.notes),
+            **settings_json(p),
         }
 
 

@@ -7,7 +7,7 @@ shared ensemble is configured the same way on both backends.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from rlpick.backends.api import SpecProblem
 from rlpick.backends.keytable import BUDGET, Key, KeyTable
@@ -49,10 +49,6 @@ KEYS: dict[str, Key] = {
     ),
 }
 TABLE = KeyTable("pets", KEYS, BUDGET)
-
-
-def defaults() -> dict[str, Any]:
-    return TABLE.defaults()
 
 
 def check_spec(algorithm_id: str, spec: RunSpec) -> list[SpecProblem]:
