@@ -759,6 +759,13 @@ preferences:
     match: {any_of: [{flags: [tree_search]}, {ids: [go_explore]}]}
     weight: 3.0
     reason: plans or explores by restoring saved simulator states
+  - id: reset_yes_learned_model
+    when: {reset: ["yes"], dynamics: [known]}
+    match: {model_access: [learned]}
+    weight: -0.5
+    caution: >-
+      learns a model of dynamics you already have; with a simulator that can be saved and
+      restored, search plans in the real thing
 
   # == observability ======================================================================
   - id: partial_memory
