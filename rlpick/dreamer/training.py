@@ -47,7 +47,9 @@ class BatchInfo:
 
     steps: int
     updates: int
-    episode_return: float | None  # mean return of the episodes that ended in the batch
+    #: the batch's rewards per episode that ended in it (None if none did): the mean return
+    #: when episodes and batches line up (Pendulum-v1: 200 steps each), else a rough one
+    episode_return: float | None
     losses: dict[str, float]
 
 
