@@ -25,9 +25,10 @@ import yaml
 
 from rlpick.backends.api import Reporter, RunRequest, Status
 from rlpick.backends.envelope import result_envelope, versions
+from rlpick.backends.keytable import settings_json
 from rlpick.backends.mbrl import BACKEND
-from rlpick.backends.mbrl.spec import BUDGET, KEYS, PETS_DEFAULT, defaults
-from rlpick.backends.shared import EnvelopeFromPlan, torch_threads
+from rlpick.backends.mbrl.spec import PETS_DEFAULT, TABLE
+from rlpick.backends.shared import EnvelopeFromPlan, EvaluationsMixin, torch_threads
 from rlpick.envs import EnvFactory, EnvTarget, action_kind, build, resolve, reward_threshold
 from rlpick.errors import RlpickError, UsageError
 from rlpick.mbrl.efficiency import compare
@@ -99,40 +100,18 @@ def _probe(factory: EnvFactory, name: str) -> tuple[str | None, float | None, st
     return kind, threshold, str(obs)
 
 
-def _layer(
-    params: dict[str, Any], sources: dict[str, str], values: Mapping[str, Any], label: str
-) -> None:
-    for key, value in values.items():
-        check = KEYS[key].check if key in KEYS else BUDGET.get(key)
-        if check is None:
-            known = ", ".join(sorted({*KEYS, *BUDGET}))
-            raise UsageError(f"{label}: {key!r} is not a setting of pets", hint=f"known: {known}")
-        try:
-            params[key] = check.apply(value)
-        except ValueError as exc:
-            raise UsageError(f"{label}: {key} {exc}") from None
-        sources[key] = label
-
-
 def plan(request: RunRequest) -> Plan:
     """Check the env, every setting, the reward and termination sources and the baseline."""
     target = resolve(request.target)
     factory = EnvFactory.for_target(target, dict(request.option("env_kwargs") or {}))
     kind, threshold, _ = _probe(factory, target.name)
 
-    params: dict[str, Any] = {**defaults(), "timesteps": DEFAULT_BUDGET}
-    sources = dict.fromkeys(params, PETS_DEFAULT)
     entry = "catalog/algorithms/pets.yaml"
-    spec = request.spec
-    preset_key = next((k for k in (target.env_id, target.name) if k and k in spec.presets), None)
-    preset = spec.presets[preset_key] if preset_key else None
-    _layer(params, sources, spec.defaults, f"{entry} run.defaults")
-    if preset is not None:
-        _layer(params, sources, preset.values, f"preset {preset_key}")
-    _layer(params, sources, request.option("hyperparam") or {}, "--hyperparam")
-    for key in BUDGET:
-        if request.option(key) is not None:
-            params[key], sources[key] = request.option(key), f"--{key.replace('_', '-')}"
+    settings = TABLE.layered(
+        request, target, entry=entry, default_label=PETS_DEFAULT, budget=DEFAULT_BUDGET
+    )
+    params, sources = settings.params, settings.sources
+    preset_key, preset = settings.preset_key, settings.preset
     for small, large in (("elites", "ensemble_size"), ("cem_elites", "population")):
         if params[small] > params[large]:
             raise UsageError(
@@ -195,7 +174,7 @@ def plan(request: RunRequest) -> Plan:
 
 # -- the result ----------------------------------------------------------------------------
 @dataclass(frozen=True)
-class PetsResult(EnvelopeFromPlan):
+class PetsResult(EvaluationsMixin, EnvelopeFromPlan):
     plan: Plan
     run_dir: Path | None
     status: Status
@@ -207,14 +186,6 @@ class PetsResult(EnvelopeFromPlan):
     baseline: Any = None  # the baseline's Sb3Result
     files: tuple[str, ...] = ()
     found_versions: dict[str, str] = field(default_factory=dict)
-
-    @property
-    def best_eval(self) -> Any:
-        return max(self.evaluations, key=lambda p: p.mean, default=None)
-
-    @property
-    def last_eval(self) -> Any:
-        return self.evaluations[-1] if self.evaluations else None
 
     def sample_efficiency(self) -> dict[str, Any] | None:
         if self.baseline is None:
@@ -270,13 +241,7 @@ class PetsResult(EnvelopeFromPlan):
                 "baseline": None if other is None else baseline_json(other),
                 "sample_efficiency": self.sample_efficiency(),
             },
-            "hyperparams": {k: {"value": v, "source": p.sources[k]} for k, v in p.params.items()},
-            "preset": None
-            if p.preset is None
-            else {"env": p.preset_key, "tuned": p.preset.tuned, "source": p.preset.source},
-            "eval_freq": p.eval_freq,
-            "eval_episodes": p.eval_episodes,
-            "notes": list(p.notes),
+            **settings_json(p),
         }
 
 
