@@ -42,7 +42,7 @@ SUMMARIES: dict[str, str] = {
     "questions": "List the questions, their answers and when each is asked.",
     "run": "Run an algorithm on a target: a reference baseline in one command.",
     "collect": "Roll a trained run (or a random policy) out into an offline dataset (D4RL arrays).",
-    "eval": "Load a saved run (SB3, Tianshou, bc, dagger, marl, pets or dreamerv3) and evaluate it.",
+    "eval": "Load a saved run (SB3, Tianshou, imitation, marl, pets, dreamer) and evaluate it.",
     "catalog": "Browse the knowledge base: every algorithm, its facts, sources and pitfalls.",
     "data": "Offline datasets: inspect what `rlpick collect` made.",
     "export": "Write standalone training code that runs without rlpick (on a cluster, say).",

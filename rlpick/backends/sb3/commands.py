@@ -48,7 +48,7 @@ def eval_run(
     ] = None,
     json_out: JsonOption = False,
 ) -> None:
-    """Load a saved run (SB3, Tianshou, bc, dagger, marl or pets) and evaluate it.
+    """Load a saved run (SB3, Tianshou, imitation, marl, pets, dreamer) and evaluate it.
 
     SB3 runs load with their VecNormalize statistics (frozen); a backend with its own
     evaluation (marl: BenchMARL's checkpoint; pets: replanning with the saved model) runs
