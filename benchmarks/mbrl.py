@@ -55,6 +55,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--algos", default="mbpo,pets,sac")
     parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--first-seed", type=int, default=0)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--target", type=float, default=-200.0)
     parser.add_argument("--eval-freq", type=int, default=250)
@@ -63,7 +64,8 @@ def main() -> None:
     args = parser.parse_args()
     log_folder = args.log_folder or tempfile.mkdtemp(prefix="rlpick-mbrl-bench-")
     algos = [a.strip() for a in args.algos.split(",") if a.strip()]
-    jobs = [(a, s) for s in range(args.seeds) for a in algos]
+    seeds = range(args.first_seed, args.first_seed + args.seeds)
+    jobs = [(a, s) for s in seeds for a in algos]
     print(
         f"{ENV}: {', '.join(algos)} x {args.seeds} seeds, eval every {args.eval_freq} steps "
         f"({args.eval_episodes} episodes), target {args.target:g}; runs in {log_folder}"

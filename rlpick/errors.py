@@ -57,3 +57,8 @@ class CatalogInvalid(RlpickError):
             hint="fix them, then check with `rlpick catalog validate`",
         )
         self.problems = tuple(problems)
+
+    def __reduce__(self) -> tuple[type[CatalogInvalid], tuple[tuple[object, ...]]]:
+        # across processes (benchmark and comparison workers) rebuild from the problems,
+        # not from the message, which the default would pass as ``problems``
+        return (type(self), (self.problems,))

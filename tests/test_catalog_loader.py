@@ -192,3 +192,13 @@ def test_a_number_that_yaml_reads_as_text_is_reported_with_its_fix(
         "catalog/algorithms/ppo.yaml: run[0].defaults.n_timesteps: '1e5' is a string to YAML, "
         "not a number; write 1.0e+5 (YAML 1.1 floats need a dot and a signed exponent)"
     ) in problems, problems
+
+
+def test_a_catalog_error_survives_pickling_between_processes() -> None:
+    import pickle
+
+    from rlpick.errors import CatalogInvalid
+
+    error = CatalogInvalid(["a.yaml: bad", "b.yaml: worse"])
+    again = pickle.loads(pickle.dumps(error))
+    assert again.problems == error.problems and again.message == error.message
