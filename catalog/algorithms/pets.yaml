@@ -98,5 +98,5 @@ run:
           on one CPU core; the paper has no Pendulum (benchmarks/mbrl.py).
         tuned: false
         values:
-          timesteps: 1500
+          timesteps: 3000
           eval_freq: 250

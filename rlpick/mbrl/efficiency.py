@@ -29,4 +29,6 @@ def compare(
         "steps": mine,
         "baseline_steps": theirs,
         "fewer_steps_factor": None if not mine or theirs is None else theirs / mine,
+        # reached at the first evaluation: the factor is a lower bound (evaluations are apart)
+        "at_first_evaluation": mine == model[0][0],
     }

@@ -83,7 +83,7 @@ def termination_source(choice: str | None, env_id: str | None, *, can_learn: boo
     known = _known(env_id)
     if choice is None:
         if known is not None:
-            return Source("known", f"known: {_done_text(known)}")
+            return Source("known", f"known: {_done_text(known, env_id)}")
         if can_learn:
             return Source("learned", f"learned by a classifier (rlpick has no rule for {env_id})")
         return Source(
@@ -98,7 +98,7 @@ def termination_source(choice: str | None, env_id: str | None, *, can_learn: boo
                 hint="use --termination learned, never or module:function; rlpick knows: "
                 + ", ".join(_known_ids()),
             )
-        return Source("known", f"known: {_done_text(known)}")
+        return Source("known", f"known: {_done_text(known, env_id)}")
     if choice == "learned":
         if not can_learn:
             raise UsageError(
@@ -126,5 +126,5 @@ def load(
     return None
 
 
-def _done_text(known: Any) -> str:
-    return f"rlpick's rule, from {known.source}"
+def _done_text(known: Any, env_id: str | None) -> str:
+    return f"rlpick's termination rule for {env_id} ({known.done.__name__})"

@@ -183,7 +183,8 @@ def model_rows(model: dict[str, Any] | None, algorithm: str) -> list[tuple[str, 
             "never" if theirs is None else f"{theirs:,} steps"
         )
         if found["fewer_steps_factor"] is not None:
-            text += f" ({found['fewer_steps_factor']:.1f}x fewer samples)"
+            bound = "at least " if found.get("at_first_evaluation") else ""
+            text += f" ({bound}{found['fewer_steps_factor']:.1f}x fewer samples)"
         rows.append(("sample efficiency", text))
     return rows
 
