@@ -182,7 +182,7 @@ MODEL_TERMINATION = Option(
     "Model-based RL: when an imagined episode ends: known, learned (a classifier), never, or "
     "module:function (obs, action, next_obs) -> bool.",
     panel=MODEL_PANEL,
-    default_text="known when rlpick has the env's rule, else learned",
+    default_text="known when rlpick has the env's rule, else learned (mbpo) or never (pets)",
 )
 BASELINE = Option(
     "baseline",
