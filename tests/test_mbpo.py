@@ -262,3 +262,23 @@ def test_an_env_without_a_known_rule_gets_a_learned_termination(
     assert model["termination"]["kind"] == "learned"
     assert "classifier" in model["termination"]["source"]
     assert (Path(data["run_dir"]) / "termination_model.pt").is_file()
+
+
+def test_mbpo_and_its_baseline_evaluate_ten_times_by_default(tmp_path: Path) -> None:
+    from rlpick.backends import get
+    from rlpick.backends.planning import plan_run
+    from rlpick.catalog import load_catalog
+
+    request = plan_run(
+        load_catalog(),
+        "mbpo",
+        "Pendulum-v1",
+        {"seed": 0, "baseline": "sac"},
+        engine=None,
+        log_folder=tmp_path,
+    )
+    plan = get("sb3").plan(request)
+    assert plan.budget == 2000 and plan.eval_freq == 200
+    assert plan.model.baseline.eval_freq == 200 and plan.model.baseline.budget == 2000
+    assert plan.model.baseline.preset_key == "Pendulum-v1"  # sac's own preset, not mbpo's
+    assert not any(tmp_path.iterdir())  # planning writes nothing

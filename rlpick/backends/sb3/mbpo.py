@@ -112,8 +112,10 @@ def _check(key: str, value: Any, where: str) -> Any:
     return int(value)
 
 
-def wants_model(algorithm: algos.Sb3Algorithm) -> bool:
-    return algorithm.model_based
+def default_eval_freq(budget: int) -> int:
+    """Ten evaluations per run, at least 100 steps apart: model-based runs are short, and
+    their point is the curve over the first few thousand steps."""
+    return min(budget, max(100, budget // 10))
 
 
 def plan_model(

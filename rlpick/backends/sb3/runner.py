@@ -207,7 +207,12 @@ def plan(request: RunRequest) -> Plan:
     seed, seed_source = request.seed, request.seed_source
     budget = int(config["n_timesteps"])
     eval_freq_option = request.option("eval_freq")
-    eval_freq = default_eval_freq(budget) if eval_freq_option is None else int(eval_freq_option)
+    if eval_freq_option is not None:
+        eval_freq = int(eval_freq_option)
+    elif model is not None:  # sample efficiency is the point: a finer curve over fewer steps
+        eval_freq = mbpo.default_eval_freq(budget)
+    else:
+        eval_freq = default_eval_freq(budget)
     early_stop = bool(request.option("early_stop", True))
 
     notes = list(env.notes) + list(safe.notes if safe is not None else ())
@@ -255,7 +260,8 @@ def plan(request: RunRequest) -> Plan:
     if model is not None and request.option("baseline") is not None:
         chosen = mbpo.check_baseline(str(request.option("baseline")), env.action_kind)
         args["baseline"] = chosen
-        sibling = baseline_request(request, chosen, baseline_options(request, budget, 1))
+        options = {**baseline_options(request, budget, 1), "eval_freq": eval_freq}
+        sibling = baseline_request(request, chosen, options)
         model = replace(model, baseline=plan(sibling))
         notes.append(f"baseline {chosen}: its own preset, the same budget and evaluations")
     if model is not None:
