@@ -49,12 +49,27 @@ BUDGET = {
 
 @dataclass(frozen=True)
 class Layered:
-    """Settings after every layer, each with the label of where its value came from."""
+    """Settings after every layer, each with the label of where its value came from; the
+    budget keys taken out of ``params`` into the run's schedule."""
 
     params: dict[str, Any]
     sources: dict[str, str]
     preset_key: str | None
     preset: RunPreset | None
+    budget: int
+    eval_freq: int  # at most the budget
+    eval_episodes: int
+
+    def notes(
+        self, target: EnvTarget, entry: str, threshold: float | None, early_stop: bool
+    ) -> list[str]:
+        """What a user should know about the settings: no preset, no reward threshold."""
+        found = []
+        if self.preset is None:
+            found.append(f"no preset for {target.name} in {entry}: rlpick's defaults (untuned)")
+        if early_stop and threshold is None:
+            found.append(f"{target.name} has no reward threshold: training runs the whole budget")
+        return found
 
 
 @dataclass(frozen=True)
@@ -127,9 +142,12 @@ class KeyTable:
         entry: str,
         default_label: str,
         budget: int,
+        eval_freq: int,
+        eval_episodes: int,
     ) -> Layered:
         """rlpick's defaults (and ``budget`` timesteps) < the catalog ``entry``'s run.defaults
-        < its preset for the env < ``--hyperparam`` < the budget flags."""
+        < its preset for the env < ``--hyperparam`` < the budget flags. ``eval_freq`` (capped
+        at the budget) and ``eval_episodes`` apply when no layer sets them."""
         params: dict[str, Any] = {**self.defaults(), "timesteps": budget}
         sources = dict.fromkeys(params, default_label)
         spec = request.spec
@@ -143,7 +161,16 @@ class KeyTable:
         for key in self.budget:
             if request.option(key) is not None:
                 params[key], sources[key] = request.option(key), f"--{key.replace('_', '-')}"
-        return Layered(params, sources, preset_key, preset)
+        total = int(params.pop("timesteps"))
+        return Layered(
+            params,
+            sources,
+            preset_key,
+            preset,
+            budget=total,
+            eval_freq=min(int(params.pop("eval_freq", eval_freq)), total),
+            eval_episodes=int(params.pop("eval_episodes", eval_episodes)),
+        )
 
 
 def settings_json(plan: Any) -> dict[str, Any]:

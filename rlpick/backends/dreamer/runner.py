@@ -133,13 +133,17 @@ def plan(request: RunRequest) -> Plan:
 
     entry = "catalog/algorithms/dreamerv3.yaml"
     settings = TABLE.layered(
-        request, target, entry=entry, default_label=DREAMER_DEFAULT, budget=DEFAULT_BUDGET
+        request,
+        target,
+        entry=entry,
+        default_label=DREAMER_DEFAULT,
+        budget=DEFAULT_BUDGET,
+        eval_freq=1_000,
+        eval_episodes=DEFAULT_EVAL_EPISODES,
     )
     params, sources = settings.params, settings.sources
     preset_key, preset = settings.preset_key, settings.preset
-    budget = int(params.pop("timesteps"))
-    eval_freq = int(params.pop("eval_freq", min(budget, 1_000)))
-    eval_episodes = int(params.pop("eval_episodes", DEFAULT_EVAL_EPISODES))
+    budget = settings.budget
     first_update = 2 * params["batch_size"] * params["seq_len"]
     if budget < first_update:
         raise UsageError(
@@ -147,14 +151,10 @@ def plan(request: RunRequest) -> Plan:
             f"{first_update} steps in the buffer (2 x batch_size x seq_len)",
             hint="raise --timesteps or lower -p batch_size / -p seq_len",
         )
-    notes = list(target.notes)
-    if preset is None:
-        notes.append(f"no preset for {target.name} in {entry}: rlpick's defaults (untuned)")
+    early_stop = bool(request.option("early_stop", True))
+    notes = list(target.notes) + settings.notes(target, entry, threshold, early_stop)
     if cap is None:
         notes.append(f"{target.name} registers no episode cap: episodes end at {DEFAULT_MAX_STEPS}")
-    early_stop = bool(request.option("early_stop", True))
-    if early_stop and threshold is None:
-        notes.append(f"{target.name} has no reward threshold: training runs the whole budget")
     require_extra()
     return Plan(
         algorithm=request.algorithm.id,
@@ -167,8 +167,8 @@ def plan(request: RunRequest) -> Plan:
         preset_key=preset_key,
         preset=preset,
         budget=budget,
-        eval_freq=min(eval_freq, budget),
-        eval_episodes=eval_episodes,
+        eval_freq=settings.eval_freq,
+        eval_episodes=settings.eval_episodes,
         early_stop=early_stop,
         seed=request.seed,
         seed_source=request.seed_source,

@@ -108,7 +108,13 @@ def plan(request: RunRequest) -> Plan:
 
     entry = "catalog/algorithms/pets.yaml"
     settings = TABLE.layered(
-        request, target, entry=entry, default_label=PETS_DEFAULT, budget=DEFAULT_BUDGET
+        request,
+        target,
+        entry=entry,
+        default_label=PETS_DEFAULT,
+        budget=DEFAULT_BUDGET,
+        eval_freq=200,
+        eval_episodes=DEFAULT_EVAL_EPISODES,
     )
     params, sources = settings.params, settings.sources
     preset_key, preset = settings.preset_key, settings.preset
@@ -118,9 +124,7 @@ def plan(request: RunRequest) -> Plan:
                 f"{small} ({params[small]}, from {sources[small]}) cannot exceed {large} "
                 f"({params[large]}, from {sources[large]})"
             )
-    budget = int(params.pop("timesteps"))
-    eval_freq = int(params.pop("eval_freq", min(budget, 200)))
-    eval_episodes = int(params.pop("eval_episodes", DEFAULT_EVAL_EPISODES))
+    budget = settings.budget
     if params["random_steps"] >= budget:
         raise UsageError(
             f"random_steps ({params['random_steps']}) uses the whole budget of {budget} steps",
@@ -130,11 +134,8 @@ def plan(request: RunRequest) -> Plan:
     termination = termination_source(request.option("termination"), target.env_id, can_learn=False)
     notes = list(target.notes)
     notes += [f"imagined rewards: {reward.text}", f"imagined terminations: {termination.text}"]
-    if preset is None:
-        notes.append(f"no preset for {target.name} in {entry}: rlpick's defaults (untuned)")
     early_stop = bool(request.option("early_stop", True))
-    if early_stop and threshold is None:
-        notes.append(f"{target.name} has no reward threshold: training runs the whole budget")
+    notes += settings.notes(target, entry, threshold, early_stop)
     result = Plan(
         algorithm=request.algorithm.id,
         target=target,
@@ -146,8 +147,8 @@ def plan(request: RunRequest) -> Plan:
         preset_key=preset_key,
         preset=preset,
         budget=budget,
-        eval_freq=min(eval_freq, budget),
-        eval_episodes=eval_episodes,
+        eval_freq=settings.eval_freq,
+        eval_episodes=settings.eval_episodes,
         early_stop=early_stop,
         reward=reward,
         termination=termination,
@@ -159,14 +160,12 @@ def plan(request: RunRequest) -> Plan:
     if request.option("baseline") is None:
         return result
     from rlpick.backends.sb3 import runner as sb3
-    from rlpick.backends.sb3.baseline import baseline_request
+    from rlpick.backends.sb3.baseline import baseline_options, baseline_request
     from rlpick.backends.sb3.mbpo import check_baseline
 
     chosen = check_baseline(str(request.option("baseline")), kind or "continuous")
-    options = {k: request.option(k) for k in ("env_kwargs",) if request.option(k) is not None}
-    options.update(
-        timesteps=budget, eval_freq=result.eval_freq, eval_episodes=eval_episodes, early_stop=False
-    )
+    options = baseline_options(request, budget, 1)
+    options.update(eval_freq=result.eval_freq, eval_episodes=result.eval_episodes)
     sibling = sb3.plan(baseline_request(request, chosen, options))
     notes.append(f"baseline {chosen}: its own sb3 preset, the same budget and evaluations")
     return replace(result, baseline=sibling, notes=tuple(notes))
