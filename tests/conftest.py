@@ -96,3 +96,17 @@ class RunCli:
 @pytest.fixture
 def run_cli() -> RunCli:
     return RunCli()
+
+
+@pytest.fixture
+def user_module(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Callable[[str, str], str]:
+    """``user_module(name, source)`` writes a module a user would give as ``name:function``
+    (a cost, reward or termination function, an env class) and puts it on ``sys.path``."""
+    import textwrap
+
+    def write(name: str, source: str) -> str:
+        (tmp_path / f"{name}.py").write_text(textwrap.dedent(source))
+        monkeypatch.syspath_prepend(str(tmp_path))
+        return name
+
+    return write

@@ -4,8 +4,6 @@
 from __future__ import annotations
 
 import json
-import shlex
-import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -15,7 +13,6 @@ from typer.testing import CliRunner
 
 from rlpick.cli import app
 
-runner = CliRunner()
 #: A run that refits the model twice and trains SAC a little, in a few seconds.
 TINY = (
     "-n 240 --seed 3 --eval-freq 120 --eval-episodes 1 --env-kwargs max_episode_steps=60 "
@@ -23,16 +20,6 @@ TINY = (
     "-p gradient_steps=2 -p batch_size=64 -p ensemble_size=3 -p elites=2 -p model_hidden=32 "
     "-p model_layers=2"
 )
-
-
-def invoke(args: str) -> object:
-    return runner.invoke(app, ["run", *shlex.split(args)])
-
-
-def run_json(args: str) -> dict:
-    result = invoke(args + " --json")
-    assert result.exit_code == 0, result.output  # type: ignore[attr-defined]
-    return json.loads(result.stdout)  # type: ignore[attr-defined]
 
 
 # -- the buffer ------------------------------------------------------------------------------
@@ -50,7 +37,7 @@ def _buffer(real_ratio: float) -> object:
 
 def _fill_real(buffer: object, n: int) -> None:
     for _ in range(n):
-        buffer.add(  # type: ignore[attr-defined]
+        buffer.add(
             np.ones((1, 3), np.float32),
             np.ones((1, 3), np.float32),
             np.zeros((1, 1), np.float32),
@@ -68,10 +55,10 @@ def test_batches_mix_real_and_model_data_in_the_stated_ratio(
 ) -> None:
     buffer = _buffer(ratio)
     _fill_real(buffer, 50)
-    all_real = buffer.sample(batch)  # type: ignore[attr-defined]
+    all_real = buffer.sample(batch)
     assert (all_real.observations == 1).all()  # no model data yet: every row is real
     n = 300
-    buffer.add_model(  # type: ignore[attr-defined]
+    buffer.add_model(
         -np.ones((n, 3), np.float32),
         np.zeros((n, 1), np.float32),
         np.full(n, 7.0, np.float32),
@@ -79,7 +66,7 @@ def test_batches_mix_real_and_model_data_in_the_stated_ratio(
         np.zeros(n, bool),
     )
     for _ in range(5):
-        sample = buffer.sample(batch)  # type: ignore[attr-defined]
+        sample = buffer.sample(batch)
         rows = sample.observations[:, 0]
         assert int((rows == 1).sum()) == real
         assert int((rows == -1).sum()) == batch - real
@@ -91,21 +78,21 @@ def test_the_model_ring_keeps_the_newest_rows() -> None:
     for start in (0, 800):
         n = 800
         values = np.arange(start, start + n, dtype=np.float32)
-        buffer.add_model(  # type: ignore[attr-defined]
+        buffer.add_model(
             np.repeat(values[:, None], 3, axis=1),
             np.zeros((n, 1), np.float32),
             values,
             np.zeros((n, 3), np.float32),
             np.zeros(n, bool),
         )
-    assert buffer.model_size == 1000  # type: ignore[attr-defined]
-    kept = np.sort(buffer.model_rewards[:, 0])  # type: ignore[attr-defined]
+    assert buffer.model_size == 1000
+    kept = np.sort(buffer.model_rewards[:, 0])
     assert kept[0] == 600 and kept[-1] == 1599
 
 
 # -- runs ------------------------------------------------------------------------------------
-def test_a_tiny_mbpo_run_writes_the_sb3_folder_and_the_model(tmp_path: Path) -> None:
-    data = run_json(f"mbpo Pendulum-v1 {TINY} -f {tmp_path}")
+def test_a_tiny_mbpo_run_writes_the_sb3_folder_and_the_model(tmp_path: Path, run_cli: Any) -> None:
+    data = run_cli.json(f"mbpo Pendulum-v1 {TINY} -f {tmp_path}")
     assert data["runner"] == "sb3" and data["algorithm"] == "mbpo"
     assert data["sb3_class"] == "stable_baselines3.SAC"
     model = data["model_based"]
@@ -122,13 +109,15 @@ def test_a_tiny_mbpo_run_writes_the_sb3_folder_and_the_model(tmp_path: Path) -> 
     on_disk = json.loads((run_dir / "result.json").read_text())
     assert on_disk["model_based"]["model_rounds"] == rounds
 
-    again = runner.invoke(app, ["eval", str(run_dir), "-n", "1", "--json"])
+    again = CliRunner().invoke(app, ["eval", str(run_dir), "-n", "1", "--json"])
     assert again.exit_code == 0, again.output
     assert json.loads(again.stdout)["episodes"] == 1
 
 
-def test_the_sac_baseline_is_drawn_beside_with_the_sample_efficiency(tmp_path: Path) -> None:
-    data = run_json(f"mbpo Pendulum-v1 {TINY} --baseline sac -f {tmp_path}")
+def test_the_sac_baseline_is_drawn_beside_with_the_sample_efficiency(
+    tmp_path: Path, run_cli: Any
+) -> None:
+    data = run_cli.json(f"mbpo Pendulum-v1 {TINY} --baseline sac -f {tmp_path}")
     model = data["model_based"]
     other = model["baseline"]
     assert other["algorithm"] == "sac"
@@ -137,9 +126,9 @@ def test_the_sac_baseline_is_drawn_beside_with_the_sample_efficiency(tmp_path: P
     found = model["sample_efficiency"]
     assert found["target_return"] <= max(e["mean"] for e in data["evaluations"])
     assert found["steps"] in (120, 240)
-    shown = invoke(f"mbpo Pendulum-v1 {TINY} --baseline sac -f {tmp_path}")
+    shown = run_cli.invoke(f"mbpo Pendulum-v1 {TINY} --baseline sac -f {tmp_path}")
     assert shown.exit_code == 0
-    assert "sample efficiency" in shown.stdout and "baseline sac" in shown.stdout  # type: ignore[attr-defined]
+    assert "sample efficiency" in shown.stdout and "baseline sac" in shown.stdout
 
 
 @pytest.mark.parametrize(
@@ -168,33 +157,33 @@ def test_bad_input_is_refused_before_anything_is_written(
 
 
 @pytest.fixture
-def interrupting(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
-    (tmp_path / "mbpo_stop.py").write_text(
-        textwrap.dedent(
-            """
-            import torch
+def interrupting(user_module: Any) -> str:
+    name = user_module(
+        "mbpo_stop",
+        """
+        import torch
 
-            def stop_at_second_refit(obs, act, next_obs):
-                global calls
-                calls = globals().get("calls", 0) + 1
-                if calls > 1:
-                    raise KeyboardInterrupt
-                return torch.zeros(len(obs), dtype=torch.bool)
-            """
-        )
+        def stop_at_second_refit(obs, act, next_obs):
+            global calls
+            calls = globals().get("calls", 0) + 1
+            if calls > 1:
+                raise KeyboardInterrupt
+            return torch.zeros(len(obs), dtype=torch.bool)
+        """,
     )
-    monkeypatch.syspath_prepend(str(tmp_path))
-    return "mbpo_stop:stop_at_second_refit"
+    return f"{name}:stop_at_second_refit"
 
 
-def test_ctrl_c_keeps_the_model_and_the_sac_policy(tmp_path: Path, interrupting: str) -> None:
+def test_ctrl_c_keeps_the_model_and_the_sac_policy(
+    tmp_path: Path, run_cli: Any, interrupting: str
+) -> None:
     logs = tmp_path / "logs"
-    result = invoke(
+    result = run_cli.invoke(
         f"mbpo Pendulum-v1 {TINY} -p rollout_schedule=[0,1,1,1] --termination {interrupting} "
         f"-f {logs} --json"
     )
-    assert result.exit_code == 130, result.output  # type: ignore[attr-defined]
-    data = json.loads(result.stdout)  # type: ignore[attr-defined]
+    assert result.exit_code == 130, result.output
+    data = json.loads(result.stdout)
     assert data["status"] == "interrupted"
     assert data["model_based"]["termination"]["kind"] == "function"
     run_dir = Path(data["run_dir"])
@@ -223,11 +212,11 @@ def test_the_termination_classifier_learns_a_boundary_and_says_never_without_end
 
 
 @pytest.fixture
-def walk_env(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
+def walk_env(user_module: Any) -> str:
     """A 1-D walk that ends when |x| > 1: an env rlpick has no termination rule for."""
-    (tmp_path / "mbpo_walk.py").write_text(
-        textwrap.dedent(
-            """
+    name = user_module(
+        "mbpo_walk",
+        """
             import gymnasium as gym
             import numpy as np
 
@@ -245,17 +234,15 @@ def walk_env(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
                     self.t += 1
                     ended = abs(self.x) > 1
                     return np.array([self.x], np.float32), -abs(self.x), ended, self.t >= 30, {}
-            """
-        )
+            """,
     )
-    monkeypatch.syspath_prepend(str(tmp_path))
-    return "mbpo_walk:Walk"
+    return f"{name}:Walk"
 
 
 def test_an_env_without_a_known_rule_gets_a_learned_termination(
-    tmp_path: Path, walk_env: str
+    tmp_path: Path, run_cli: Any, walk_env: str
 ) -> None:
-    data = run_json(
+    data = run_cli.json(
         f"mbpo {walk_env} {TINY.replace('--env-kwargs max_episode_steps=60', '')} -f {tmp_path}"
     )
     model = data["model_based"]

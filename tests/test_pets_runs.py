@@ -4,8 +4,6 @@ known and the learned reward, the SAC baseline beside, ``rlpick eval``, refusals
 from __future__ import annotations
 
 import json
-import shlex
-import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -14,7 +12,6 @@ from typer.testing import CliRunner
 
 from rlpick.cli import app
 
-runner = CliRunner()
 #: Two model fits and two evaluations in a few seconds.
 TINY = (
     "-n 80 --seed 2 --eval-freq 40 --eval-episodes 1 --env-kwargs max_episode_steps=20 "
@@ -23,18 +20,8 @@ TINY = (
 )
 
 
-def invoke(args: str) -> object:
-    return runner.invoke(app, ["run", *shlex.split(args)])
-
-
-def run_json(args: str) -> dict:
-    result = invoke(args + " --json")
-    assert result.exit_code == 0, result.output  # type: ignore[attr-defined]
-    return json.loads(result.stdout)  # type: ignore[attr-defined]
-
-
-def test_a_tiny_pets_run_plans_with_the_known_reward(tmp_path: Path) -> None:
-    data = run_json(f"pets Pendulum-v1 {TINY} -f {tmp_path}")
+def test_a_tiny_pets_run_plans_with_the_known_reward(tmp_path: Path, run_cli: Any) -> None:
+    data = run_cli.json(f"pets Pendulum-v1 {TINY} -f {tmp_path}")
     assert data["runner"] == "mbrl" and data["status"] == "completed"
     assert data["timesteps"] == 80
     assert [e["timesteps"] for e in data["evaluations"]] == [40, 80]
@@ -51,23 +38,23 @@ def test_a_tiny_pets_run_plans_with_the_known_reward(tmp_path: Path) -> None:
         assert name in data["files"] and (run_dir / name).is_file()
     assert json.loads((run_dir / "result.json").read_text())["evaluations"] == data["evaluations"]
 
-    again = runner.invoke(app, ["eval", str(run_dir), "-n", "2", "--json"])
+    again = CliRunner().invoke(app, ["eval", str(run_dir), "-n", "2", "--json"])
     assert again.exit_code == 0, again.output
     report = json.loads(again.stdout)
     assert report["algorithm"] == "pets" and report["episodes"] == 2
 
 
-def test_the_learned_reward_path_and_the_sac_baseline(tmp_path: Path) -> None:
-    data = run_json(f"pets Pendulum-v1 {TINY} --reward learned --baseline sac -f {tmp_path}")
+def test_the_learned_reward_path_and_the_sac_baseline(tmp_path: Path, run_cli: Any) -> None:
+    data = run_cli.json(f"pets Pendulum-v1 {TINY} --reward learned --baseline sac -f {tmp_path}")
     model = data["model_based"]
     assert model["reward"]["kind"] == "learned"
     other = model["baseline"]
     assert other["algorithm"] == "sac"
     assert [e["timesteps"] for e in other["evaluations"]] == [40, 80]
     assert model["sample_efficiency"]["steps"] in (40, 80)
-    shown = invoke(f"pets Pendulum-v1 {TINY} --reward learned -f {tmp_path}")
+    shown = run_cli.invoke(f"pets Pendulum-v1 {TINY} --reward learned -f {tmp_path}")
     assert shown.exit_code == 0
-    out = shown.stdout  # type: ignore[attr-defined]
+    out = shown.stdout
     assert "imagined rewards" in out and "learned by the dynamics ensemble" in out
 
 
@@ -90,31 +77,31 @@ def test_bad_input_is_refused_before_anything_is_written(
 
 
 @pytest.fixture
-def interrupting(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
-    (tmp_path / "pets_stop.py").write_text(
-        textwrap.dedent(
-            """
-            import torch
+def interrupting(user_module: Any) -> str:
+    name = user_module(
+        "pets_stop",
+        """
+        import torch
 
-            def pendulum_then_stop(obs, act, next_obs):
-                global calls
-                calls = globals().get("calls", 0) + 1
-                if calls > 30:
-                    raise KeyboardInterrupt
-                cos, sin, speed = obs[:, 0], obs[:, 1], obs[:, 2]
-                theta = torch.atan2(sin, cos)
-                return -(theta**2 + 0.1 * speed**2 + 0.001 * act[:, 0] ** 2)
-            """
-        )
+        def pendulum_then_stop(obs, act, next_obs):
+            global calls
+            calls = globals().get("calls", 0) + 1
+            if calls > 30:
+                raise KeyboardInterrupt
+            cos, sin, speed = obs[:, 0], obs[:, 1], obs[:, 2]
+            theta = torch.atan2(sin, cos)
+            return -(theta**2 + 0.1 * speed**2 + 0.001 * act[:, 0] ** 2)
+        """,
     )
-    monkeypatch.syspath_prepend(str(tmp_path))
-    return "pets_stop:pendulum_then_stop"
+    return f"{name}:pendulum_then_stop"
 
 
-def test_ctrl_c_keeps_the_model_and_the_results_so_far(tmp_path: Path, interrupting: str) -> None:
-    result = invoke(f"pets Pendulum-v1 {TINY} --reward {interrupting} -f {tmp_path} --json")
-    assert result.exit_code == 130, result.output  # type: ignore[attr-defined]
-    data = json.loads(result.stdout)  # type: ignore[attr-defined]
+def test_ctrl_c_keeps_the_model_and_the_results_so_far(
+    tmp_path: Path, run_cli: Any, interrupting: str
+) -> None:
+    result = run_cli.invoke(f"pets Pendulum-v1 {TINY} --reward {interrupting} -f {tmp_path} --json")
+    assert result.exit_code == 130, result.output
+    data = json.loads(result.stdout)
     assert data["status"] == "interrupted"
     assert data["model_based"]["reward"]["kind"] == "function"
     assert 20 < data["timesteps"] < 80

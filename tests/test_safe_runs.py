@@ -6,8 +6,8 @@ from __future__ import annotations
 import json
 import math
 import shlex
-import textwrap
 from pathlib import Path
+from typing import Any
 
 import pytest
 from typer.testing import CliRunner
@@ -30,31 +30,28 @@ def run_json(args: str) -> dict:
 
 
 @pytest.fixture
-def cost_module(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
+def cost_module(user_module: Any) -> str:
     """A module ``safecosts`` on sys.path with good, bad and interrupting cost functions."""
-    (tmp_path / "safecosts.py").write_text(
-        textwrap.dedent(
-            """
-            LIMIT = 3.0
-            calls = 0
+    return user_module(
+        "safecosts",
+        """
+        LIMIT = 3.0
+        calls = 0
 
-            def off_centre(obs, action, next_obs):
-                return 1.0 if abs(float(next_obs[0])) > 0.2 else 0.0
+        def off_centre(obs, action, next_obs):
+            return 1.0 if abs(float(next_obs[0])) > 0.2 else 0.0
 
-            def negative(obs, action, next_obs):
-                return -1.0
+        def negative(obs, action, next_obs):
+            return -1.0
 
-            def interrupt(obs, action, next_obs):
-                global calls
-                calls += 1
-                if calls > 700:
-                    raise KeyboardInterrupt
-                return 0.0
-            """
-        )
+        def interrupt(obs, action, next_obs):
+            global calls
+            calls += 1
+            if calls > 700:
+                raise KeyboardInterrupt
+            return 0.0
+        """,
     )
-    monkeypatch.syspath_prepend(str(tmp_path))
-    return "safecosts"
 
 
 @pytest.mark.parametrize(
