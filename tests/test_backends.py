@@ -282,8 +282,14 @@ def test_a_tiny_run_succeeds_and_its_json_and_result_file_fit_the_schema(
             "learning_rate: {schedule: linaer",
             "presets.CartPole-v1.values.learning_rate",
         ),
+        (
+            "mbpo",
+            "rollout_schedule: [1, 1, 1, 1]",
+            "rollout_schedule: [1, 1, 1]",
+            "presets.Pendulum-v1.values.rollout_schedule",
+        ),
     ],
-    ids=["ucb1-cc", "ppo-gae_lambdaa", "schedule-linaer"],
+    ids=["ucb1-cc", "ppo-gae_lambdaa", "schedule-linaer", "mbpo-schedule"],
 )
 def test_a_typo_in_a_run_block_fails_validation(
     tmp_path: Path, entry: str, old: str, new: str, where: str

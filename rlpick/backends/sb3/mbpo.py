@@ -82,7 +82,9 @@ class ModelPlan:
         }
 
 
-def _check(key: str, value: Any, where: str) -> Any:
+def check_model_value(key: str, value: Any, where: str) -> Any:
+    """``value`` of the model key ``key`` (from ``where``), checked; a UsageError if bad."""
+
     def fail(expected: str) -> UsageError:
         return UsageError(f"{key} (from {where}) must be {expected}, got {value!r}")
 
@@ -138,7 +140,7 @@ def plan_model(
     values = {k: default for k, (default, _) in MODEL_KEYS.items()}
     sources = dict.fromkeys(MODEL_KEYS, PAPER)
     for key, (value, where) in found.items():
-        values[key] = _check(key, value, where)
+        values[key] = check_model_value(key, value, where)
         sources[key] = where
     if values["elites"] > values["ensemble_size"]:
         raise UsageError(

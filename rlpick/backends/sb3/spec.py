@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from rlpick.backends.api import SpecProblem
 
@@ -49,8 +49,28 @@ def check_spec(algorithm_id: str, spec: RunSpec) -> list[SpecProblem]:
     class_name, names = found
     blocks = [("defaults", spec.defaults)]
     blocks += [(f"presets.{env}.values", preset.values) for env, preset in spec.presets.items()]
-    return [
+    problems = [
         SpecProblem(f"{where}.{key}", message)
         for where, values in blocks
         for key, message in check_values(values, names, class_name)
     ]
+    from rlpick.backends.sb3.algorithms import ALGORITHMS
+
+    if ALGORITHMS[algorithm_id].model_based:
+        problems += _model_problems(blocks)
+    return problems
+
+
+def _model_problems(blocks: list[tuple[str, Any]]) -> list[SpecProblem]:
+    """MBPO's model keys checked by value too, as a run would check them."""
+    from rlpick.backends.sb3.mbpo import MODEL_KEYS, check_model_value
+    from rlpick.errors import UsageError
+
+    found = []
+    for where, values in blocks:
+        for key in MODEL_KEYS.keys() & values.keys():
+            try:
+                check_model_value(key, values[key], f"{where}.{key}")
+            except UsageError as exc:
+                found.append(SpecProblem(f"{where}.{key}", exc.message))
+    return found
