@@ -78,18 +78,15 @@ class MixedReplayBuffer(ReplayBuffer):
         rows = self.buffer_size if self.full else self.pos
 
         def flat(array: np.ndarray) -> np.ndarray:
-            part = array[:rows]
-            return part.reshape(rows * self.n_envs, *part.shape[2:])
+            """(rows, n_envs, ...) -> (rows * n_envs, -1) float32."""
+            return array[:rows].reshape(rows * self.n_envs, -1).astype(np.float32)
 
-        terminated = self.dones[:rows] * (1.0 - self.timeouts[:rows])
         return {
-            "obs": flat(self.observations).reshape(rows * self.n_envs, -1).astype(np.float32),
-            "act": flat(self.actions).astype(np.float32),
-            "next_obs": flat(self.next_observations)
-            .reshape(rows * self.n_envs, -1)
-            .astype(np.float32),
-            "reward": flat(self.rewards).astype(np.float32),
-            "terminated": terminated.reshape(-1) > 0.5,
+            "obs": flat(self.observations),
+            "act": flat(self.actions),
+            "next_obs": flat(self.next_observations),
+            "reward": flat(self.rewards)[:, 0],
+            "terminated": (flat(self.dones) * (1.0 - flat(self.timeouts)))[:, 0] > 0.5,
         }
 
     # -- the model data --------------------------------------------------------------------
