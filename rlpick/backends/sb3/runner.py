@@ -127,6 +127,15 @@ class Plan:
     def threshold(self) -> float | None:
         return self.env.reward_threshold
 
+    @property
+    def sibling(self) -> tuple[Plan, str] | None:
+        """The ``--baseline`` run drawn beside this one, and how it differs."""
+        if self.safe is not None and self.safe.baseline is not None:
+            return self.safe.baseline, "unconstrained"
+        if self.model is not None and self.model.baseline is not None:
+            return self.model.baseline, "model-free"
+        return None
+
 
 # -- planning ------------------------------------------------------------------------------
 def default_eval_freq(budget: int) -> int:
@@ -463,15 +472,10 @@ def run(plan: Plan, reporter: Reporter) -> Sb3Result:
 
     points = tuple(evaluation.points) if evaluation is not None else ()
     baseline = None
-    if plan.safe is not None and plan.safe.baseline is not None and not interrupted:
-        reporter.info(
-            f"baseline: {plan.safe.baseline.algorithm.id} on the same task, unconstrained"
-        )
-        baseline = run(plan.safe.baseline, reporter)
-        interrupted = baseline.interrupted
-    if plan.model is not None and plan.model.baseline is not None and not interrupted:
-        reporter.info(f"baseline: {plan.model.baseline.algorithm.id} on the same task, model-free")
-        baseline = run(plan.model.baseline, reporter)
+    if plan.sibling is not None and not interrupted:
+        other, differs = plan.sibling
+        reporter.info(f"baseline: {other.algorithm.id} on the same task, {differs}")
+        baseline = run(other, reporter)
         interrupted = baseline.interrupted
     result = _result(
         plan,
