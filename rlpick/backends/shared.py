@@ -73,3 +73,57 @@ class EvaluationsMixin:
     @property
     def last_eval(self) -> Any:
         return self.evaluations[-1] if self.evaluations else None
+
+
+class TrainingBar:
+    """A bar over a run's env steps that shows the latest evaluation and one more line of
+    news (the model's loss, the updates made), records the evaluations, and says when one
+    reached the reward threshold (an early stop). Redrawn at most ten times a second.
+
+    ``reporter`` is the run's ``Reporter``; ``threshold`` None or ``early_stop`` False: never
+    stop early.
+    """
+
+    def __init__(
+        self,
+        reporter: Any,
+        title: str,
+        budget: int,
+        *,
+        threshold: float | None,
+        early_stop: bool,
+    ) -> None:
+        self._bar = reporter.progress(title, budget, unit="steps")
+        self._budget = budget
+        self._stop_at = threshold if early_stop else None
+        self._eval = self._news = ""
+        self._steps = 0
+        self._next_draw = 0.0
+        self.evaluations: list[Any] = []
+
+    def _draw(self, steps: int, *, now: bool = False) -> None:
+        import time
+
+        self._steps = min(steps, self._budget)
+        clock = time.monotonic()
+        if now or clock >= self._next_draw:
+            info = " · ".join(part for part in (self._eval, self._news) if part)
+            self._bar.update(self._steps, info)
+            self._next_draw = clock + 0.1
+
+    def news(self, steps: int, text: str | None = None) -> None:
+        """Progress to ``steps``, with ``text`` as the news when given."""
+        if text is not None:
+            self._news = text
+        self._draw(steps)
+
+    def evaluated(self, point: Any) -> bool:
+        """Record an evaluation (``timesteps``, ``mean``, ``std``); True: stop early."""
+        self.evaluations.append(point)
+        self._eval = f"eval {point.mean:.1f} ± {point.std:.1f}"
+        self._draw(point.timesteps, now=True)
+        return self._stop_at is not None and point.mean >= self._stop_at
+
+    def close(self, steps: int | None = None) -> None:
+        self._draw(self._steps if steps is None else steps, now=True)
+        self._bar.close()

@@ -25,7 +25,12 @@ from rlpick.backends.dreamer import BACKEND
 from rlpick.backends.dreamer.spec import DREAMER_DEFAULT, TABLE
 from rlpick.backends.envelope import result_envelope, versions
 from rlpick.backends.keytable import settings_json
-from rlpick.backends.shared import EnvelopeFromPlan, EvaluationsMixin, torch_threads
+from rlpick.backends.shared import (
+    EnvelopeFromPlan,
+    EvaluationsMixin,
+    TrainingBar,
+    torch_threads,
+)
 from rlpick.envs import EnvFactory, EnvTarget, action_kind, build, resolve, reward_threshold
 from rlpick.errors import MissingDependencyError, RlpickError, UsageError
 from rlpick.runs import files_in, next_run_dir, write_json
@@ -235,24 +240,17 @@ def run(plan: Plan, reporter: Reporter) -> DreamerResult:
     run_dir = next_run_dir(plan.log_folder, plan.algorithm, plan.env_name)
     (run_dir / CONFIG_FILE).write_text(yaml.safe_dump(dict(plan.params), sort_keys=True))
     reporter.info(f"log path: {run_dir}")
-    bar = reporter.progress(f"{plan.algorithm} {plan.env_name}", plan.budget, unit="steps")
-    news = {"eval": "", "train": ""}
-
-    def info() -> str:
-        return " · ".join(v for v in news.values() if v)
+    bar = TrainingBar(
+        reporter,
+        f"{plan.algorithm} {plan.env_name}",
+        plan.budget,
+        threshold=plan.threshold,
+        early_stop=plan.early_stop,
+    )
 
     def on_batch(batch: BatchInfo) -> None:
         ret = "" if batch.episode_return is None else f"episode return {batch.episode_return:.1f}"
-        news["train"] = ", ".join(t for t in (ret, f"{batch.updates} updates") if t)
-        bar.update(min(batch.steps, plan.budget), info())
-
-    evaluations: list[Any] = []
-
-    def on_eval(point: Any) -> bool:
-        evaluations.append(point)
-        news["eval"] = f"eval {point.mean:.1f} ± {point.std:.1f}"
-        bar.update(min(point.timesteps, plan.budget), info())
-        return bool(plan.early_stop and plan.threshold is not None and point.mean >= plan.threshold)
+        bar.news(batch.steps, ", ".join(t for t in (ret, f"{batch.updates} updates") if t))
 
     interrupted = False
     history = None
@@ -270,7 +268,7 @@ def run(plan: Plan, reporter: Reporter) -> DreamerResult:
                 eval_every=plan.eval_freq,
                 eval_episodes=plan.eval_episodes,
                 on_batch=on_batch,
-                on_eval=on_eval,
+                on_eval=bar.evaluated,
             )
         except KeyboardInterrupt:
             interrupted = True
@@ -290,7 +288,7 @@ def run(plan: Plan, reporter: Reporter) -> DreamerResult:
         steps=trainer.steps,
         updates=trainer.updates,
         update_time_s=trainer.update_time_s,
-        evaluations=tuple(evaluations),
+        evaluations=tuple(bar.evaluations),
         losses=tuple(trainer.losses),
         found_versions=found,
     )

@@ -28,7 +28,12 @@ from rlpick.backends.envelope import result_envelope, versions
 from rlpick.backends.keytable import settings_json
 from rlpick.backends.mbrl import BACKEND
 from rlpick.backends.mbrl.spec import PETS_DEFAULT, TABLE
-from rlpick.backends.shared import EnvelopeFromPlan, EvaluationsMixin, torch_threads
+from rlpick.backends.shared import (
+    EnvelopeFromPlan,
+    EvaluationsMixin,
+    TrainingBar,
+    torch_threads,
+)
 from rlpick.envs import EnvFactory, EnvTarget, action_kind, build, resolve, reward_threshold
 from rlpick.errors import RlpickError, UsageError
 from rlpick.mbrl.efficiency import compare
@@ -313,32 +318,20 @@ def run(plan: Plan, reporter: Reporter) -> PetsResult:
     _write_params(run_dir, plan)
     reporter.info(f"log path: {run_dir}")
     reward_fn, done_fn = _functions(plan)
-    bar = reporter.progress(f"{plan.algorithm} {plan.env_name}", plan.budget, unit="steps")
-    news = {"eval": "", "model": ""}
-    last_draw = [0.0]
-
-    def info() -> str:
-        return " · ".join(v for v in news.values() if v)
-
+    bar = TrainingBar(
+        reporter,
+        f"{plan.algorithm} {plan.env_name}",
+        plan.budget,
+        threshold=plan.threshold,
+        early_stop=plan.early_stop,
+    )
     round_steps: list[int] = []
 
     def on_step(steps: int, last_round: Any) -> None:
         while len(round_steps) < len(trainer.rounds):
             round_steps.append(steps)
-        if last_round is not None:
-            news["model"] = f"model holdout mse {last_round.holdout_mse:.4g}"
-        now = time.monotonic()
-        if now - last_draw[0] >= 0.1:
-            bar.update(min(steps, plan.budget), info())
-            last_draw[0] = now
-
-    evaluations: list[Any] = []
-
-    def on_eval(point: Any) -> bool:
-        evaluations.append(point)
-        news["eval"] = f"eval {point.mean:.1f} ± {point.std:.1f}"
-        bar.update(min(point.timesteps, plan.budget), info())
-        return bool(plan.early_stop and plan.threshold is not None and point.mean >= plan.threshold)
+        loss = None if last_round is None else f"model holdout mse {last_round.holdout_mse:.4g}"
+        bar.news(steps, loss)
 
     interrupted = False
     started = time.perf_counter()
@@ -357,13 +350,12 @@ def run(plan: Plan, reporter: Reporter) -> PetsResult:
                 eval_every=plan.eval_freq,
                 eval_episodes=plan.eval_episodes,
                 on_step=on_step,
-                on_eval=on_eval,
+                on_eval=bar.evaluated,
             )
         except KeyboardInterrupt:
             interrupted = True
         finally:
-            bar.update(min(trainer.steps, plan.budget), info())
-            bar.close()
+            bar.close(trainer.steps)
         wall = time.perf_counter() - started
         if trainer.rounds:
             trainer.ensemble.save(run_dir / MODEL_FILE)
@@ -385,15 +377,15 @@ def run(plan: Plan, reporter: Reporter) -> PetsResult:
         status=status,
         time_s=wall,
         steps=int(trainer.steps),
-        evaluations=tuple(evaluations),
+        evaluations=tuple(bar.evaluations),
         rounds=tuple(zip(round_steps, trainer.rounds, strict=False)),
         plan_seconds_per_step=_seconds_per_planned_step(
-            wall, trainer.steps, plan.params["random_steps"], trainer.rounds, evaluations
+            wall, trainer.steps, plan.params["random_steps"], trainer.rounds, bar.evaluations
         ),
         baseline=baseline,
         found_versions=found,
     )
-    _save_evaluations(run_dir, tuple(evaluations))
+    _save_evaluations(run_dir, tuple(bar.evaluations))
     _plot(run_dir, result)
     result = replace(result, files=files_in(run_dir, RESULT_FILE))
     write_json(run_dir / RESULT_FILE, result.to_json())
